@@ -23,11 +23,20 @@
 //!    local run with the lowest `φ` at its final point (first on ties). The first start is always
 //!    DIRECT's best point, so the first local run equals the `k = 1` procedure.
 //!
+//!    The local run chosen is the one with the lowest merit `φ(x) = f + Σ_i α_i max(0, g_i)` at
+//!    its final point (a non-finite `φ` counts as `+∞`; ties go to the lower run index). A
+//!    local run that fails (an error of GCMMA or of the problem) ends the whole procedure by
+//!    default ([`LocalFailure::Abort`]); with [`LocalFailure::Skip`] it is recorded in
+//!    [`HybridResult::runs`] with its error text and the others go on (an error only if every
+//!    run fails). [`hybrid_observed`] also reports every local run's GCMMA iterations to a
+//!    [`LocalObserver`], told which run it is observing.
+//!
 //! Every function evaluation of both stages is recorded, in order, in one log
 //! ([`HybridResult::log`]): the global stage in DIRECT's (deterministic) evaluation order, then
 //! the local stage. Derivative evaluations of the local stage are counted, not logged.
 
 use std::collections::HashMap;
+use std::ops::{ControlFlow, Range};
 use std::sync::Mutex;
 
 use optim_direct::{Direct, DirectError, DirectOptions, DirectResult};
@@ -37,7 +46,7 @@ use crate::error::{EvalError, MmaError};
 use crate::executor::{Executor, OptimResult, StoppingRules};
 use crate::problem::{Constraints, CostFunction, Gradient, Jacobian, MmaProblem};
 use crate::settings::{Bounds, MmaSettings};
-use crate::solver::Gcmma;
+use crate::solver::{Gcmma, IterState};
 
 /// Errors of the hybrid driver.
 #[derive(Debug, Error)]
@@ -57,6 +66,12 @@ pub enum HybridError {
         value: f64,
         /// Allowed range.
         allowed: &'static str,
+    },
+    /// Every local run failed ([`LocalFailure::Skip`]); their error texts, in run order.
+    #[error("every local run failed: {}", .errors.join("; "))]
+    AllLocalRunsFailed {
+        /// Error text of each local run (`"run k: ..."`).
+        errors: Vec<String>,
     },
     /// A penalty parameter is out of range.
     #[error("penalty[{index}] = {value} is out of range: allowed finite and >= 0")]
@@ -89,6 +104,79 @@ pub struct HybridOptions {
     /// Neighbourhood radius of [`distinct_starts`], as a fraction of every box range (∞-norm of
     /// the range-scaled difference). Default 0.25. Must be in `[0, 1]`.
     pub start_separation: f64,
+    /// What a failed local run does. Default [`LocalFailure::Abort`].
+    pub local_failure: LocalFailure,
+}
+
+/// What [`hybrid`] does when a local (GCMMA) run returns an error.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum LocalFailure {
+    /// Return that error at once ([`HybridError::Local`]); the default.
+    #[default]
+    Abort,
+    /// Record the run as failed (its error text in [`LocalRun::outcome`]), go on with the next
+    /// start, and choose among the runs that completed; [`HybridError::AllLocalRunsFailed`] if
+    /// none did.
+    Skip,
+}
+
+/// Observer of the local stage of [`hybrid_observed`]: told which local run (index into
+/// [`HybridResult::runs`], in the order run) each call is about.
+///
+/// Any closure `FnMut(usize, &str, &IterState) -> ControlFlow<()>` is one (it implements
+/// [`Self::observe`]; `start` and `finish` do nothing).
+pub trait LocalObserver {
+    /// Called before local run `run` starts from `x0` (clamped into the box).
+    fn start(&mut self, run: usize, x0: &[f64]) {
+        let _ = (run, x0);
+    }
+    /// Called after GCMMA's initialisation and after every outer iteration of local run `run`
+    /// (as [`crate::Observer::observe`], `solver` being the method's name).
+    /// `ControlFlow::Break(())` ends that run with [`crate::Termination::Observer`]; the next
+    /// run still starts.
+    fn observe(&mut self, run: usize, solver: &str, state: &IterState) -> ControlFlow<()>;
+    /// Called when local run `run` has ended, with its result or its error (before the failure
+    /// policy is applied).
+    fn finish(&mut self, run: usize, outcome: Result<&OptimResult, &MmaError>) {
+        let _ = (run, outcome);
+    }
+}
+
+impl<F: FnMut(usize, &str, &IterState) -> ControlFlow<()>> LocalObserver for F {
+    fn observe(&mut self, run: usize, solver: &str, state: &IterState) -> ControlFlow<()> {
+        self(run, solver, state)
+    }
+}
+
+/// One local (GCMMA) run of [`hybrid`].
+#[derive(Debug, Clone)]
+pub struct LocalRun {
+    /// Start point (clamped into the box; [`local_starts`]).
+    pub start: Vec<f64>,
+    /// The run's result (final `x`, `f`, `g`, termination, KKT residual, iterations, function
+    /// and derivative evaluation counts), or the text of its error.
+    pub outcome: Result<OptimResult, String>,
+    /// This run's records in [`HybridResult::log`] (its function evaluations, failed runs
+    /// included).
+    pub log: Range<usize>,
+}
+
+impl LocalRun {
+    /// The result, if the run completed.
+    pub fn result(&self) -> Option<&OptimResult> {
+        self.outcome.as_ref().ok()
+    }
+
+    /// The error text, if the run failed.
+    pub fn error(&self) -> Option<&str> {
+        self.outcome.as_ref().err().map(String::as_str)
+    }
+
+    /// Function evaluations this run made (objective and constraints at one point count as
+    /// one; equal to [`OptimResult::n_evaluations`] for a completed run).
+    pub fn evaluations(&self) -> usize {
+        self.log.len()
+    }
 }
 
 impl Default for HybridOptions {
@@ -109,6 +197,7 @@ impl Default for HybridOptions {
             local_stopping: StoppingRules::default(),
             local_starts: 1,
             start_separation: 0.25,
+            local_failure: LocalFailure::Abort,
         }
     }
 }
@@ -149,15 +238,18 @@ pub struct HybridResult {
     pub g: Vec<f64>,
     /// Global-stage result (best point and value of `φ`, stopping rule that fired, history).
     pub global: DirectResult,
-    /// Local-stage result (KKT residual, termination, history) of the chosen local run (the
-    /// one with the lowest `φ` at its final point).
+    /// Local-stage result (KKT residual, termination, history) of the chosen local run
+    /// (`runs[chosen]`, the completed run with the lowest merit, module docs).
     pub local: OptimResult,
+    /// Index of the chosen run in [`Self::runs`].
+    pub chosen: usize,
     /// Start points of the local runs, in the order they were run (`starts[0]` is DIRECT's best
     /// point).
     pub starts: Vec<Vec<f64>>,
     /// Every local run, in the order of [`Self::starts`] (one entry unless
-    /// [`HybridOptions::local_starts`] > 1).
-    pub locals: Vec<OptimResult>,
+    /// [`HybridOptions::local_starts`] > 1), failed ones included under
+    /// [`LocalFailure::Skip`].
+    pub runs: Vec<LocalRun>,
     /// Every evaluation of both stages, in order.
     pub log: Vec<EvaluationRecord>,
 }
@@ -173,6 +265,22 @@ fn penalized(f: f64, g: &[f64], alpha: &[f64]) -> f64 {
     } else {
         f64::NAN
     }
+}
+
+/// Merit of a local run's final point: `φ(f, g)` ([`penalized`]), `+∞` when it is not finite.
+fn merit(f: f64, g: &[f64], alpha: &[f64]) -> f64 {
+    let phi = penalized(f, g, alpha);
+    if phi.is_nan() { f64::INFINITY } else { phi }
+}
+
+/// The completed run with the lowest [`merit`], the lower index on ties; `None` if none
+/// completed.
+fn choose(runs: &[LocalRun], alpha: &[f64]) -> Option<usize> {
+    runs.iter()
+        .enumerate()
+        .filter_map(|(k, r)| r.result().map(|o| (k, merit(o.f, &o.g, alpha))))
+        .min_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)))
+        .map(|(k, _)| k)
 }
 
 fn key(x: &[f64]) -> Vec<u64> {
@@ -283,17 +391,39 @@ fn check_penalty_length(alpha: &[f64], m: usize) -> Result<(), HybridError> {
     }
 }
 
-/// Runs the hybrid DIRECT + GCMMA procedure on `problem` in `bounds` (module docs).
+/// Runs the hybrid DIRECT + GCMMA procedure on `problem` in `bounds` (module docs), without
+/// an observer: [`hybrid_observed`] with one that does nothing.
 ///
 /// # Errors
-/// [`HybridError::Option`] for `local_starts = 0` or a separation outside `[0, 1]`,
-/// [`HybridError::Penalty`] for a negative/non-finite penalty or one of the wrong length
-/// (reported with `index` = the length given), [`HybridError::Global`] for DIRECT's errors
-/// (including a run where every point is infeasible), [`HybridError::Local`] for GCMMA's.
+/// As [`hybrid_observed`].
 pub fn hybrid<P: MmaProblem + Sync>(
     problem: &P,
     bounds: &Bounds,
     options: &HybridOptions,
+) -> Result<HybridResult, HybridError> {
+    hybrid_observed(
+        problem,
+        bounds,
+        options,
+        &mut |_: usize, _: &str, _: &IterState| ControlFlow::Continue(()),
+    )
+}
+
+/// Runs the hybrid DIRECT + GCMMA procedure on `problem` in `bounds` (module docs), reporting
+/// the local stage to `observer` (start, every GCMMA iteration, end of each local run).
+///
+/// # Errors
+/// [`HybridError::Option`] for `local_starts = 0` or a separation outside `[0, 1]`,
+/// [`HybridError::Penalty`] for a negative/non-finite penalty, [`HybridError::Local`] for a
+/// penalty of the wrong length or GCMMA's errors ([`LocalFailure::Abort`]),
+/// [`HybridError::Global`] for DIRECT's errors (including a run where every point is
+/// infeasible), [`HybridError::AllLocalRunsFailed`] when every local run failed under
+/// [`LocalFailure::Skip`].
+pub fn hybrid_observed<P: MmaProblem + Sync, O: LocalObserver + ?Sized>(
+    problem: &P,
+    bounds: &Bounds,
+    options: &HybridOptions,
+    observer: &mut O,
 ) -> Result<HybridResult, HybridError> {
     let m = problem.n_constraints();
     let alpha = &options.penalty;
@@ -326,39 +456,52 @@ pub fn hybrid<P: MmaProblem + Sync>(
 
     // Local stage from the best point(s).
     let starts = local_starts(&log, &global.best_point, bounds, options.local_starts, r);
-    let mut locals = Vec::with_capacity(starts.len());
-    for x0 in &starts {
+    let mut runs = Vec::with_capacity(starts.len());
+    for (k, x0) in starts.iter().enumerate() {
         let logged = Logged {
             problem,
             alpha,
             log: Mutex::new(Vec::new()),
         };
+        observer.start(k, x0);
         let gcmma = Gcmma::with_settings(bounds.clone(), options.local.clone());
-        let run = Executor::new(&logged, gcmma, x0.clone())
+        let res = Executor::new(&logged, gcmma, x0.clone())
             .stopping(options.local_stopping)
-            .run()?;
+            .observe(|solver: &str, state: &IterState| observer.observe(k, solver, state))
+            .run();
+        observer.finish(k, res.as_ref());
+        let first = log.len();
         log.extend(logged.log.into_inner().unwrap_or_default());
-        locals.push(run);
+        let outcome = match (res, options.local_failure) {
+            (Ok(r), _) => Ok(r),
+            (Err(e), LocalFailure::Abort) => return Err(e.into()),
+            (Err(e), LocalFailure::Skip) => Err(e.to_string()),
+        };
+        runs.push(LocalRun {
+            start: x0.clone(),
+            outcome,
+            log: first..log.len(),
+        });
     }
-    let merit = |o: &OptimResult| {
-        let phi = penalized(o.f, &o.g, alpha);
-        if phi.is_nan() { f64::INFINITY } else { phi }
+    let best = choose(&runs, alpha).and_then(|k| runs[k].result().map(|o| (k, o.clone())));
+    let Some((chosen, local)) = best else {
+        return Err(HybridError::AllLocalRunsFailed {
+            errors: runs
+                .iter()
+                .enumerate()
+                .filter_map(|(k, r)| r.error().map(|e| format!("run {k}: {e}")))
+                .collect(),
+        });
     };
-    let mut best = 0;
-    for (k, o) in locals.iter().enumerate() {
-        if merit(o) < merit(&locals[best]) {
-            best = k;
-        }
-    }
-    let local = locals[best].clone();
     Ok(HybridResult {
         x: local.x.clone(),
         f: local.f,
         g: local.g.clone(),
         global,
         local,
+        chosen,
         starts,
-        locals,
+        runs,
         log,
     })
 }
@@ -484,4 +627,72 @@ pub fn distinct_starts(
         }
     }
     chosen
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::executor::Termination;
+
+    fn done(f: f64, g: Vec<f64>) -> LocalRun {
+        LocalRun {
+            start: vec![0.0],
+            outcome: Ok(OptimResult {
+                solver: "GCMMA",
+                x: vec![0.0],
+                f,
+                g,
+                max_violation: 0.0,
+                kkt: None,
+                multipliers: None,
+                iterations: 1,
+                n_evaluations: 1,
+                n_gradient_evaluations: 1,
+                termination: Termination::KktTolerance,
+                history: Vec::new(),
+            }),
+            log: 0..1,
+        }
+    }
+
+    fn failed() -> LocalRun {
+        LocalRun {
+            start: vec![0.0],
+            outcome: Err("evaluation of the gradient failed: test".into()),
+            log: 0..0,
+        }
+    }
+
+    #[test]
+    fn the_chosen_run_has_the_lowest_merit() {
+        let alpha = [1000.0];
+        // Merits φ = f + 1000 max(0, g) (Section 4.2.1), by hand: 1 + 1000·0.1 = 101 (lowest f
+        // but infeasible), 50 (feasible), failed (skipped), NaN → +∞, 50 again (a tie: the
+        // lower index wins), 60 + 1000·0 = 60.
+        let runs = vec![
+            done(1.0, vec![0.1]),
+            done(50.0, vec![-1.0]),
+            failed(),
+            done(f64::NAN, vec![-1.0]),
+            done(50.0, vec![-2.0]),
+            done(60.0, vec![0.0]),
+        ];
+        assert_eq!(merit(1.0, &[0.1], &alpha), 101.0);
+        assert_eq!(merit(f64::NAN, &[-1.0], &alpha), f64::INFINITY);
+        assert_eq!(merit(1.0, &[f64::NAN], &alpha), f64::INFINITY);
+        assert_eq!(choose(&runs, &alpha), Some(1));
+        // Without the penalty the infeasible run is the best.
+        assert_eq!(choose(&runs, &[0.0]), Some(0));
+        // A non-finite merit is still a completed run, chosen only if nothing else completed.
+        assert_eq!(
+            choose(&[failed(), done(f64::NAN, vec![0.0])], &alpha),
+            Some(1)
+        );
+        assert_eq!(choose(&[failed(), failed()], &alpha), None);
+        assert_eq!(
+            runs[2].error(),
+            Some("evaluation of the gradient failed: test")
+        );
+        assert_eq!(runs[1].evaluations(), 1);
+    }
 }

@@ -1,7 +1,12 @@
 //! The DIRECT + GCMMA hybrid on a multimodal constrained problem and on the toy problem.
 mod common;
 use common::*;
-use optim_mma::hybrid::{HybridError, HybridOptions, Stage, hybrid};
+use std::ops::ControlFlow;
+
+use optim_mma::hybrid::{
+    HybridError, HybridOptions, HybridResult, LocalFailure, LocalObserver, Stage, hybrid,
+    hybrid_observed,
+};
 use optim_mma::*;
 
 /// Six-hump camel back on [−3, 3] × [−2, 2] with the constraint `x2 ≤ 0`, which keeps one of
@@ -48,7 +53,12 @@ fn options(max_evals: usize) -> HybridOptions {
     o
 }
 
-fn check_log(r: &optim_mma::hybrid::HybridResult, alpha: f64) {
+/// The results of the completed local runs, in run order.
+fn completed(r: &HybridResult) -> Vec<&OptimResult> {
+    r.runs.iter().filter_map(|l| l.result()).collect()
+}
+
+fn check_log(r: &HybridResult, alpha: f64) {
     let n_global = r.global.evaluations;
     assert_eq!(r.log.len(), n_global + r.local.n_evaluations);
     assert!(r.log[..n_global].iter().all(|e| e.stage == Stage::Global));
@@ -146,33 +156,44 @@ fn multistart_hybrid_runs_gcmma_from_distinct_direct_points() {
     // single-start hybrid's (deterministic, so the same iterates and evaluation counts).
     assert_eq!(r.global.best_point, single.global.best_point);
     assert_eq!(r.starts[0], r.global.best_point);
-    assert_eq!(r.locals[0].x, single.local.x);
-    assert_eq!(r.locals[0].n_evaluations, single.local.n_evaluations);
+    let locals = completed(&r);
+    assert_eq!(locals[0].x, single.local.x);
+    assert_eq!(locals[0].n_evaluations, single.local.n_evaluations);
     assert_eq!(r.log[..single.log.len()], single.log[..]);
     assert_eq!(single.starts.len(), 1);
-    assert_eq!(single.locals.len(), 1);
+    assert_eq!(single.runs.len(), 1);
     // Three starts, pairwise farther apart than the separation.
     assert_eq!(r.starts.len(), 3);
-    assert_eq!(r.locals.len(), 3);
+    assert_eq!(locals.len(), 3);
     for i in 0..3 {
         for j in 0..i {
             assert!(camel_distance(&r.starts[i], &r.starts[j]) > 0.1);
         }
     }
     // Every evaluation is logged: the global stage, then each local run in order.
-    let n_local: usize = r.locals.iter().map(|l| l.n_evaluations).sum();
+    let n_local: usize = locals.iter().map(|l| l.n_evaluations).sum();
     assert_eq!(r.log.len(), r.global.evaluations + n_local);
     // The distinct starts reach at least two different local minima of the camel (its minima
     // in x2 ≤ 0 are ≥ 1.6 apart in x1), and the result is the best of them: the global minimum,
     // to the accuracy argued in the single-start test.
-    let ends: Vec<&Vec<f64>> = r.locals.iter().map(|l| &l.x).collect();
+    let ends: Vec<&Vec<f64>> = locals.iter().map(|l| &l.x).collect();
     assert!(
         ends.iter().any(|x| (x[0] - ends[0][0]).abs() > 1.0),
         "{ends:?}"
     );
     assert!(((r.f - CAMEL_F) / CAMEL_F).abs() < 1e-9, "{}", r.f);
-    assert!(r.locals.iter().all(|l| l.f >= r.f));
+    assert!(locals.iter().all(|l| l.f >= r.f));
     assert_eq!(r.x, r.local.x);
+    assert_eq!(r.local.x, locals[r.chosen].x);
+    // Every run's log range is its own evaluations, contiguous and in run order.
+    let mut next = r.global.evaluations;
+    for (run, l) in r.runs.iter().zip(&locals) {
+        assert_eq!(run.log.start, next);
+        assert_eq!(run.evaluations(), l.n_evaluations);
+        assert_eq!(r.log[run.log.start].x, run.start);
+        next = run.log.end;
+    }
+    assert_eq!(next, r.log.len());
 }
 
 #[test]
@@ -224,4 +245,226 @@ fn multistart_options_are_checked() {
             ..
         })
     ));
+}
+
+/// The constrained camel whose gradient is an error for `x1 > 1.5`: DIRECT (values only) is
+/// unaffected, a local run started there fails at its first derivative.
+struct FragileCamel;
+impl CostFunction for FragileCamel {
+    fn cost(&self, x: &[f64]) -> Result<f64, EvalError> {
+        ConstrainedCamel.cost(x)
+    }
+}
+impl Gradient for FragileCamel {
+    fn gradient(&self, x: &[f64]) -> Result<Vec<f64>, EvalError> {
+        if x[0] > 1.5 {
+            return Err(format!("no gradient at x1 = {} > 1.5", x[0]).into());
+        }
+        ConstrainedCamel.gradient(x)
+    }
+}
+impl Constraints for FragileCamel {
+    fn n_constraints(&self) -> usize {
+        1
+    }
+    fn constraints(&self, x: &[f64]) -> Result<Vec<f64>, EvalError> {
+        ConstrainedCamel.constraints(x)
+    }
+}
+impl Jacobian for FragileCamel {
+    fn jacobian(&self, x: &[f64]) -> Result<Vec<f64>, EvalError> {
+        ConstrainedCamel.jacobian(x)
+    }
+}
+
+/// Three local runs on the camel (the multistart test's settings).
+fn multistart() -> HybridOptions {
+    let mut o = options(300);
+    o.local_starts = 3;
+    o.start_separation = 0.1;
+    o
+}
+
+fn camel_box() -> Bounds {
+    Bounds::new(vec![-3.0, -2.0], vec![3.0, 2.0]).unwrap()
+}
+
+/// Records every call; breaks run `stop.0` at iteration `stop.1`.
+#[derive(Default)]
+struct Recorder {
+    starts: Vec<(usize, Vec<f64>)>,
+    /// `(run, iteration, x, f)` per call.
+    states: Vec<(usize, usize, Vec<f64>, f64)>,
+    finished: Vec<(usize, bool)>,
+    stop: Option<(usize, usize)>,
+}
+
+impl LocalObserver for Recorder {
+    fn start(&mut self, run: usize, x0: &[f64]) {
+        self.starts.push((run, x0.to_vec()));
+    }
+    fn observe(&mut self, run: usize, solver: &str, s: &IterState) -> ControlFlow<()> {
+        assert_eq!(solver, "GCMMA");
+        self.states.push((run, s.iteration, s.x.clone(), s.f));
+        if self.stop == Some((run, s.iteration)) {
+            ControlFlow::Break(())
+        } else {
+            ControlFlow::Continue(())
+        }
+    }
+    fn finish(&mut self, run: usize, outcome: Result<&OptimResult, &MmaError>) {
+        self.finished.push((run, outcome.is_ok()));
+    }
+}
+
+#[test]
+fn the_observer_sees_every_local_run_with_its_index() {
+    let b = camel_box();
+    let plain = hybrid(&ConstrainedCamel, &b, &multistart()).unwrap();
+    let mut rec = Recorder::default();
+    let r = hybrid_observed(&ConstrainedCamel, &b, &multistart(), &mut rec).unwrap();
+    // Observing changes nothing.
+    assert_eq!(r.log, plain.log);
+    assert_eq!(r.chosen, plain.chosen);
+    let locals = completed(&r);
+    assert_eq!(locals.len(), 3);
+    let expected: Vec<(usize, Vec<f64>)> = r.starts.iter().cloned().enumerate().collect();
+    assert_eq!(rec.starts, expected);
+    assert_eq!(rec.finished, vec![(0, true), (1, true), (2, true)]);
+    // Runs are reported one after the other, each from iteration 0 (its start point) to its
+    // last iteration (its result), every iteration once.
+    let runs: Vec<usize> = rec.states.iter().map(|s| s.0).collect();
+    assert!(runs.windows(2).all(|w| w[0] <= w[1]), "{runs:?}");
+    for (k, l) in locals.iter().enumerate() {
+        let seen: Vec<&(usize, usize, Vec<f64>, f64)> =
+            rec.states.iter().filter(|s| s.0 == k).collect();
+        let its: Vec<usize> = seen.iter().map(|s| s.1).collect();
+        assert_eq!(its, (0..=l.iterations).collect::<Vec<_>>());
+        assert_eq!(seen[0].2, r.starts[k]);
+        let last = seen[seen.len() - 1];
+        assert_eq!((&last.2, last.3), (&l.x, l.f));
+    }
+
+    // A closure is an observer too; a Break ends only the run it observes.
+    assert!(locals[1].iterations > 2);
+    let mut calls = [0usize; 3];
+    let r = hybrid_observed(
+        &ConstrainedCamel,
+        &b,
+        &multistart(),
+        &mut |run: usize, _: &str, s: &IterState| {
+            calls[run] += 1;
+            if run == 1 && s.iteration == 2 {
+                ControlFlow::Break(())
+            } else {
+                ControlFlow::Continue(())
+            }
+        },
+    )
+    .unwrap();
+    let stopped = completed(&r);
+    assert_eq!(stopped[1].termination, Termination::Observer);
+    assert_eq!(stopped[1].iterations, 2);
+    assert_eq!(
+        calls,
+        [locals[0].iterations + 1, 3, locals[2].iterations + 1]
+    );
+    for k in [0, 2] {
+        assert_eq!(stopped[k].x, locals[k].x);
+        assert_eq!(stopped[k].n_evaluations, locals[k].n_evaluations);
+    }
+}
+
+#[test]
+fn the_chosen_local_run_has_the_lowest_penalised_value() {
+    let r = hybrid(&ConstrainedCamel, &camel_box(), &multistart()).unwrap();
+    // φ = f + α max(0, g), α = 1000 (Section 4.2.1), lower index on ties.
+    let phi = |l: &OptimResult| l.f + 1000.0 * l.g[0].max(0.0);
+    let locals = completed(&r);
+    let best = phi(locals[r.chosen]);
+    for (k, l) in locals.iter().enumerate() {
+        assert!(
+            phi(l) > best || (phi(l) == best && k >= r.chosen),
+            "run {k}"
+        );
+    }
+    assert_eq!(
+        (r.x.clone(), r.f),
+        (locals[r.chosen].x.clone(), locals[r.chosen].f)
+    );
+}
+
+#[test]
+fn a_failed_local_run_is_skipped_or_aborts() {
+    let b = camel_box();
+    let plain = hybrid(&ConstrainedCamel, &b, &multistart()).unwrap();
+    let plain_locals = completed(&plain);
+    // The second start lies in the region without a gradient (x1 > 1.5), the others do not.
+    assert!(plain.starts[1][0] > 1.5 && plain.starts[0][0] < 1.5 && plain.starts[2][0] < 1.5);
+
+    // Default (Abort): the error of the failed run.
+    assert_eq!(multistart().local_failure, LocalFailure::Abort);
+    let err = hybrid(&FragileCamel, &b, &multistart()).unwrap_err();
+    assert!(
+        matches!(
+            &err,
+            HybridError::Local(MmaError::Evaluation {
+                what: "gradient",
+                ..
+            })
+        ),
+        "{err}"
+    );
+
+    // Skip: the failed run is recorded with its error; the others are the plain runs.
+    let mut o = multistart();
+    o.local_failure = LocalFailure::Skip;
+    let mut rec = Recorder::default();
+    let r = hybrid_observed(&FragileCamel, &b, &o, &mut rec).unwrap();
+    assert_eq!(rec.finished, vec![(0, true), (1, false), (2, true)]);
+    assert_eq!(r.runs.len(), 3);
+    let e = r.runs[1].error().unwrap();
+    assert!(e.contains("gradient") && e.contains("> 1.5"), "{e}");
+    // It evaluated f and g at its start, then failed at the gradient there.
+    assert_eq!(r.runs[1].evaluations(), 1);
+    assert_eq!(r.log[r.runs[1].log.start].x, r.starts[1]);
+    for k in [0, 2] {
+        let (a, p) = (r.runs[k].result().unwrap(), plain_locals[k]);
+        assert_eq!((&a.x, a.f, a.n_evaluations), (&p.x, p.f, p.n_evaluations));
+    }
+    assert_eq!(r.chosen, plain.chosen);
+    assert_eq!(r.x, plain.x);
+
+    // Skip with every run failing: an error listing each run's.
+    struct NoGradient;
+    impl CostFunction for NoGradient {
+        fn cost(&self, x: &[f64]) -> Result<f64, EvalError> {
+            ConstrainedCamel.cost(x)
+        }
+    }
+    impl Gradient for NoGradient {
+        fn gradient(&self, _x: &[f64]) -> Result<Vec<f64>, EvalError> {
+            Err("no gradient anywhere".into())
+        }
+    }
+    impl Constraints for NoGradient {
+        fn n_constraints(&self) -> usize {
+            1
+        }
+        fn constraints(&self, x: &[f64]) -> Result<Vec<f64>, EvalError> {
+            ConstrainedCamel.constraints(x)
+        }
+    }
+    impl Jacobian for NoGradient {
+        fn jacobian(&self, x: &[f64]) -> Result<Vec<f64>, EvalError> {
+            ConstrainedCamel.jacobian(x)
+        }
+    }
+    match hybrid(&NoGradient, &b, &o) {
+        Err(HybridError::AllLocalRunsFailed { errors }) => {
+            assert_eq!(errors.len(), 3);
+            assert!(errors[2].starts_with("run 2: ") && errors[2].contains("no gradient"));
+        }
+        other => panic!("{other:?}"),
+    }
 }

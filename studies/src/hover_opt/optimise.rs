@@ -1,8 +1,12 @@
 //! The optimisations of Section 4.2.1: hybrid DIRECT → GCMMA and GCMMA alone.
 
-use optim_mma::hybrid::{HybridOptions, global_stage, local_starts};
+use std::ops::ControlFlow;
+
+use optim_mma::hybrid::{HybridError, HybridOptions, LocalFailure, LocalObserver, hybrid_observed};
 use optim_mma::optim_direct;
-use optim_mma::{Bounds, Executor, Gcmma, MmaSettings, StoppingRules};
+use optim_mma::{
+    Bounds, Executor, Gcmma, IterState, MmaError, MmaSettings, OptimResult, StoppingRules,
+};
 
 use super::config::{DesignBounds, OptimSettings};
 use super::objective::{HoverModel, HoverProblem};
@@ -82,17 +86,74 @@ pub struct HybridOutcome {
     pub direct_best: (Vec<f64>, f64, f64),
 }
 
+/// Per local run of the hybrid: simulations at its start and end, progress after each GCMMA
+/// iteration, and the failure text (with the last simulation failure at the time).
+#[derive(Debug, Default)]
+struct RunRecord {
+    before: usize,
+    after: usize,
+    progress: Vec<(usize, f64, f64)>,
+    failure: Option<String>,
+}
+
+/// The hybrid's local-stage observer: counts simulations of [`HoverProblem`] per local run.
+struct LocalProgress<'a> {
+    hp: &'a HoverProblem,
+    runs: Vec<RunRecord>,
+}
+
+impl LocalProgress<'_> {
+    fn run(&mut self, k: usize) -> &mut RunRecord {
+        if self.runs.len() <= k {
+            self.runs.resize_with(k + 1, RunRecord::default);
+        }
+        &mut self.runs[k]
+    }
+}
+
+impl LocalObserver for LocalProgress<'_> {
+    fn start(&mut self, run: usize, _x0: &[f64]) {
+        let n = self.hp.simulations();
+        self.run(run).before = n;
+    }
+    fn observe(&mut self, run: usize, _solver: &str, st: &IterState) -> ControlFlow<()> {
+        let l = 1.0 - st.g.first().copied().unwrap_or(f64::NAN);
+        let n = self.hp.simulations();
+        self.run(run).progress.push((n, st.f, l));
+        ControlFlow::Continue(())
+    }
+    fn finish(&mut self, run: usize, outcome: Result<&OptimResult, &MmaError>) {
+        let n = self.hp.simulations();
+        let failure = outcome.err().map(|e| failure_text(self.hp, e));
+        let r = self.run(run);
+        r.after = n;
+        r.failure = failure;
+    }
+}
+
+/// An optimiser error with the problem's last simulation failure.
+fn failure_text(hp: &HoverProblem, e: &dyn std::fmt::Display) -> String {
+    format!(
+        "{e} (last simulation failure: {})",
+        hp.last_error().unwrap_or_else(|| "none".into())
+    )
+}
+
 /// Hybrid DIRECT (penalty `P̄ + α(L̄* − 1)₋`) → GCMMA (lift as a constraint, parallel
 /// forward-difference gradients of [`HoverProblem`], with the backward point when a stencil
 /// simulation fails) on `model` over `bounds`; `cycles` fixed per evaluation. GCMMA runs from
 /// the `s.hybrid_local_starts` best distinct DIRECT points
 /// ([`optim_mma::hybrid::distinct_starts`], radius `s.hybrid_start_separation`), the first
-/// being DIRECT's best point. One [`HoverProblem`] (one simulation cache) serves every stage,
-/// so simulation counts are exact: distinct simulations, finite-difference points included.
+/// being DIRECT's best point. [`optim_mma::hybrid::hybrid_observed`] runs both stages, with an
+/// observer recording each local run's progress and the [`LocalFailure::Skip`] policy; the
+/// best run is the one `hybrid` chooses (lowest merit `P̄ + α (1 − L̄*)₊`, non-finite = ∞,
+/// ties by index). One [`HoverProblem`] (one simulation cache) serves every stage, so
+/// simulation counts are exact: distinct simulations, finite-difference points included.
 ///
 /// # Errors
 /// Optimiser failures of the global stage ([`StudyError::Model`]); a failed local run is
-/// reported in its `termination` and skipped when choosing the best, unless all fail.
+/// reported in the best run's `termination` and skipped when choosing the best, unless all
+/// fail.
 pub fn run_hybrid(
     model: &HoverModel,
     cycles: usize,
@@ -112,85 +173,70 @@ pub fn run_hybrid(
         local_stopping: gcmma_stopping(s),
         local_starts: s.hybrid_local_starts,
         start_separation: s.hybrid_start_separation,
+        local_failure: LocalFailure::Skip,
         ..HybridOptions::default()
     };
-    let failure = |e: &dyn std::fmt::Display| {
-        StudyError::Model(format!(
-            "{e} (last simulation failure: {})",
-            hp.last_error().unwrap_or_else(|| "none".into())
-        ))
+    let mut obs = LocalProgress {
+        hp: &hp,
+        runs: Vec::new(),
     };
-    let (global, log) = global_stage(&hp, &mb, &opts).map_err(|e| failure(&e))?;
-    let evals_direct = hp.simulations();
-    let (p0, l0) = hp.values(&global.best_point);
-    let direct_best = (hp.to_design(&global.best_point), p0, l0);
-    let starts = local_starts(
-        &log,
-        &global.best_point,
-        &mb,
-        opts.local_starts,
-        opts.start_separation,
-    );
-    let mut runs = Vec::with_capacity(starts.len());
-    let mut failed = Vec::new();
-    for (k, x0) in starts.iter().enumerate() {
-        let before = hp.simulations();
-        let mut progress = Vec::new();
-        let res = Executor::new(
-            &hp,
-            Gcmma::with_settings(mb.clone(), MmaSettings::default()),
-            x0.clone(),
-        )
-        .stopping(gcmma_stopping(s))
-        .observe(|_: &str, st: &optim_mma::IterState| {
-            let l = 1.0 - st.g.first().copied().unwrap_or(f64::NAN);
-            progress.push((hp.simulations(), st.f, l));
-            std::ops::ControlFlow::Continue(())
-        })
-        .run();
-        match res {
-            Ok(res) => {
-                let (power_mw, lstar) = hp.values(&res.x);
-                runs.push(RunOutcome {
-                    label: format!("hybrid start {k}"),
-                    x: hp.to_design(&res.x),
-                    power_mw,
-                    lstar,
-                    evals_direct,
-                    evals_gcmma: hp.simulations() - before,
-                    progress,
-                    termination: format!(
-                        "{:?} after DIRECT {:?}",
-                        res.termination, global.stop_reason
-                    ),
-                });
-            }
-            Err(e) => failed.push(format!("hybrid start {k}: {}", failure(&e))),
-        }
-    }
-    let merit = |r: &RunOutcome| {
-        let phi = r.power_mw + s.penalty * (1.0 - r.lstar).max(0.0);
-        if phi.is_nan() { f64::INFINITY } else { phi }
-    };
-    let Some(chosen) = runs
+    let res = hybrid_observed(&hp, &mb, &opts, &mut obs);
+    let records = obs.runs;
+    let failed: Vec<String> = records
         .iter()
         .enumerate()
-        .min_by(|a, b| merit(a.1).total_cmp(&merit(b.1)).then(a.0.cmp(&b.0)))
-        .map(|(k, _)| k)
-    else {
+        .filter_map(|(k, r)| r.failure.as_ref().map(|f| format!("hybrid start {k}: {f}")))
+        .collect();
+    let hr = match res {
+        Ok(hr) => hr,
+        Err(HybridError::AllLocalRunsFailed { .. }) => {
+            return Err(StudyError::Model(format!(
+                "every local run of the hybrid failed: {}",
+                failed.join("; ")
+            )));
+        }
+        Err(e) => return Err(StudyError::Model(failure_text(&hp, &e))),
+    };
+    // Simulations of DIRECT: all made before the first local run started.
+    let evals_direct = records.first().map_or(hp.simulations(), |r| r.before);
+    let (p0, l0) = hp.values(&hr.global.best_point);
+    let direct_best = (hp.to_design(&hr.global.best_point), p0, l0);
+    let mut runs = Vec::with_capacity(hr.runs.len());
+    let mut chosen = None;
+    for (k, (run, rec)) in hr.runs.iter().zip(records).enumerate() {
+        let Some(res) = run.result() else { continue };
+        if k == hr.chosen {
+            chosen = Some(runs.len());
+        }
+        let (power_mw, lstar) = hp.values(&res.x);
+        runs.push(RunOutcome {
+            label: format!("hybrid start {k}"),
+            x: hp.to_design(&res.x),
+            power_mw,
+            lstar,
+            evals_direct,
+            evals_gcmma: rec.after - rec.before,
+            progress: rec.progress,
+            termination: format!(
+                "{:?} after DIRECT {:?}",
+                res.termination, hr.global.stop_reason
+            ),
+        });
+    }
+    let Some(c) = chosen.and_then(|i| runs.get(i)) else {
         return Err(StudyError::Model(format!(
-            "every local run of the hybrid failed: {}",
-            failed.join("; ")
+            "the hybrid chose local run {}, which has no result",
+            hr.chosen
         )));
     };
-    let c = &runs[chosen];
     let mut progress = vec![(evals_direct, p0, l0)];
     for r in &runs {
         progress.extend(r.progress.iter().copied());
     }
     let mut termination = format!(
-        "best of {} local runs: start {chosen}, {}",
+        "best of {} local runs: start {}, {}",
         runs.len(),
+        hr.chosen,
         c.termination
     );
     if !failed.is_empty() {
