@@ -1,11 +1,11 @@
 //! Runs one flapping-wing case and prints its last-cycle means by both load methods.
 //!
-//! `cargo run --release -p uvlm3d --example flapping -- [naca83|naca00] [alpha_deg] [free|prescribed] [steps_per_cycle] [nc] [ns] [cycles]`
+//! `cargo run --release -p uvlm3d --example flapping -- [naca83|naca43|naca00] [alpha_deg] [free|prescribed] [steps_per_cycle] [nc] [ns] [cycles]`
 //!
 //! With `HISTORY=file.csv` every step's coefficients are written to `file.csv`; `PTERA_CORES=1`
 //! uses PteraSoftware's vortex cores ([`FlappingCase::with_ptera_cores`]), `QUARTER_PANEL=1` the
 //! fixed quarter-panel trailing row ([`uvlm3d::TrailingEdgeRow::QuarterPanel`]), `TIP=1` tip
-//! shedding.
+//! shedding, `FLAP=deg` the flapping amplitude.
 
 use uvlm3d::{Camber, FlappingCase, WakeModel, steady_vlm};
 
@@ -13,10 +13,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let a: Vec<String> = std::env::args().collect();
     let mut c = FlappingCase::table_5_1();
     if let Some(s) = a.get(1) {
-        c.camber = if s == "naca83" {
-            Camber::naca4(8, 3)?
-        } else {
-            Camber::Flat
+        // `nacaMP`: NACA 4-digit mean line with camber M % at P/10 of the chord (`naca00` flat)
+        let d: Vec<u8> = s
+            .bytes()
+            .skip(4)
+            .filter(u8::is_ascii_digit)
+            .map(|b| b - b'0')
+            .collect();
+        c.camber = match d.as_slice() {
+            [m, p] if *m > 0 => Camber::naca4(*m, *p)?,
+            _ => Camber::Flat,
         };
     }
     if let Some(s) = a.get(2) {
@@ -40,6 +46,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     if let Some(s) = a.get(7) {
         c.cycles = s.parse()?;
+    }
+    if let Ok(f) = std::env::var("FLAP") {
+        c.flap_deg = f.parse()?;
     }
     if std::env::var("INCIDENCE").is_ok() {
         c.root_pitch = kinematics::wing3d::RootPitch::Incidence;

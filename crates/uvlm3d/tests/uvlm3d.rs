@@ -62,6 +62,72 @@ fn high_aspect_ratio_approaches_thin_airfoil_theory() {
     assert!((slope / ll - 1.0).abs() < 0.03, "slope {slope} vs {ll}");
 }
 
+/// Thin-airfoil zero-lift angle (rad, negative for positive camber) of a camber line with slope
+/// `dz`: α_L0 = −(1/π)∫₀^π (dz/dx)(cos θ − 1) dθ, x = (1 − cos θ)/2 (Glauert; Katz & Plotkin
+/// Eq. 5.42). Midpoint rule with 20 000 points: error < 1e-8 rad for the kinked NACA slope.
+fn thin_airfoil_zero_lift_angle(dz: impl Fn(f64) -> f64) -> f64 {
+    let n = 20_000;
+    let h = std::f64::consts::PI / n as f64;
+    let sum: f64 = (0..n)
+        .map(|k| {
+            let th = (k as f64 + 0.5) * h;
+            dz(0.5 * (1.0 - th.cos())) * (th.cos() - 1.0)
+        })
+        .sum();
+    -sum * h / std::f64::consts::PI
+}
+
+#[test]
+fn cambered_wing_zero_lift_angle_tends_to_thin_airfoil_theory() {
+    // NACA 2-3 mean line (m = 0.02, p = 0.3) on a rectangular AR 40 wing: the zero-lift angle
+    // −C_L(0)/C_Lα of an untwisted wing is the section's, which thin-airfoil theory gives as
+    // −1.9179°. Measured (20 spanwise panels per half): −1.8878° (12 chordwise), −1.9120° (24),
+    // −1.9202° (48); the error falls ~3× per halving of the chordwise panel size. At 24
+    // chordwise panels we hold 1 % and require the error to have fallen from 12 panels. (At
+    // AR 6 the same VLM converges to −1.98°, 3 % more: the lifting-surface reduction of the
+    // camber loading differs from that of the angle-of-attack loading — not a discretisation
+    // error; docs/chapter5-uvlm3d.md.)
+    let (m, p) = (0.02, 0.3);
+    let dz = |x: f64| {
+        if x < p {
+            2.0 * m / (p * p) * (p - x)
+        } else {
+            2.0 * m / ((1.0 - p) * (1.0 - p)) * (p - x)
+        }
+    };
+    let reference = thin_airfoil_zero_lift_angle(dz);
+    assert!(
+        (reference.to_degrees() + 1.9179).abs() < 1e-3,
+        "{reference}"
+    );
+    let zero_lift = |nc: usize| {
+        let g = WingGeometry::new(
+            &Planform::rectangular(1.0, 20.0).unwrap(),
+            Camber::naca4(2, 3).unwrap(),
+            LatticeSpec {
+                chordwise: nc,
+                spanwise: 20,
+                spacing: Spacing::Uniform,
+                chordwise_spacing: Spacing::Uniform,
+                symmetry: Symmetry::HalfWithImage,
+            },
+        )
+        .unwrap();
+        let c0 = steady_vlm(&g, 0.0, 1000.0).unwrap().cl;
+        let c2 = steady_vlm(&g, 2f64.to_radians(), 1000.0).unwrap().cl;
+        -c0 / ((c2 - c0) / 2f64.to_radians())
+    };
+    let (a12, a24) = (zero_lift(12), zero_lift(24));
+    let err = |a: f64| (a / reference - 1.0).abs();
+    assert!(
+        err(a24) < 0.01,
+        "α_L0 {} vs {}",
+        a24.to_degrees(),
+        reference.to_degrees()
+    );
+    assert!(err(a24) < err(a12), "{} {}", err(a12), err(a24));
+}
+
 #[test]
 fn shared_edge_matrix_equals_ring_by_ring_solve() {
     // The steady solver assembles its influence matrix edge by edge (each shared segment once);
