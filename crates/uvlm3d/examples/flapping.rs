@@ -5,7 +5,8 @@
 //! With `HISTORY=file.csv` every step's coefficients are written to `file.csv`; `PTERA_CORES=1`
 //! uses PteraSoftware's vortex cores ([`FlappingCase::with_ptera_cores`]), `QUARTER_PANEL=1` the
 //! fixed quarter-panel trailing row ([`uvlm3d::TrailingEdgeRow::QuarterPanel`]), `TIP=1` tip
-//! shedding, `FLAP=deg` the flapping amplitude.
+//! shedding, `FLAP=deg` the flapping amplitude,
+//! `PTERA_COLLOCATION=1` PteraSoftware's collocation rule ([`uvlm3d::Collocation`]).
 
 use uvlm3d::{Camber, FlappingCase, WakeModel, steady_vlm};
 
@@ -55,6 +56,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     if std::env::var("PTERA_CORES").is_ok() {
         c = c.with_ptera_cores();
+    }
+    if std::env::var("PTERA_COLLOCATION").is_ok() {
+        c.collocation = uvlm3d::Collocation::PanelThreeQuarter;
     }
     if std::env::var("TIP").is_ok() {
         c.tip_shedding = true;

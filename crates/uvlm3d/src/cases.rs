@@ -6,7 +6,9 @@ use kinematics::spline::{TimeLaw, frequency_from_reduced};
 use kinematics::wing3d::{RootPitch, WingKinematics3d};
 
 use crate::error::{Uvlm3dError, count, finite, positive};
-use crate::geometry::{Camber, LatticeSpec, Planform, Spacing, Symmetry, WingGeometry};
+use crate::geometry::{
+    Camber, Collocation, LatticeSpec, Planform, Spacing, Symmetry, WingGeometry,
+};
 use crate::loads::{Coefficients, cycle_mean};
 use crate::solver::{SimulationConfig, StepRecord, TrailingEdgeRow, UnsteadyVlm, WakeModel};
 use uvlm_core::Core3d;
@@ -57,6 +59,9 @@ pub struct FlappingCase {
     pub trailing_edge_row: Option<TrailingEdgeRow>,
     /// Shed wake from the tip(s) as well ([`SimulationConfig::tip_shedding`]).
     pub tip_shedding: bool,
+    /// Collocation rule ([`Collocation::RingCentroid`] by default; PteraSoftware's
+    /// [`Collocation::PanelThreeQuarter`] for peer comparisons).
+    pub collocation: Collocation,
 }
 
 impl FlappingCase {
@@ -84,6 +89,7 @@ impl FlappingCase {
             wake_core: None,
             trailing_edge_row: None,
             tip_shedding: false,
+            collocation: Collocation::RingCentroid,
         }
     }
 
@@ -123,6 +129,7 @@ impl FlappingCase {
                 spacing: Spacing::Uniform,
                 chordwise_spacing: self.chordwise_spacing,
                 symmetry: self.symmetry,
+                collocation: self.collocation,
             },
         )?;
         let f = frequency_from_reduced(self.k, chord, 1.0);

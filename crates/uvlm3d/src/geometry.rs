@@ -219,6 +219,29 @@ pub enum Spacing {
     Cosine,
 }
 
+/// Where the no-penetration condition (Eq. 5.7) is imposed and with which normal.
+///
+/// The two rules coincide on a flat wing with uniform chordwise panels; on a cambered wing they
+/// converge to the same solution, [`Collocation::RingCentroid`] faster (measured,
+/// docs/chapter5-uvlm3d.md: the steady camber lift of an AR 6 83XX wing has errors of 0.033 /
+/// 0.011 / 0.004 at 6 / 12 / 24 chordwise panels with it, 0.077 / 0.037 / 0.018 with the
+/// panel rule).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Collocation {
+    /// Section 5.1 and Figure 5.1: the centroid of the vortex ring (the intersection of its
+    /// diagonals, near the panel's three-quarter chord) moved onto the mean line, normal and
+    /// tangent of Eqs. 5.1–5.2 from the ring's corners. The ring's diagonal spans a quarter of
+    /// this panel and three quarters of the next, so its slope is the camber slope at the
+    /// control point to second order.
+    #[default]
+    RingCentroid,
+    /// PteraSoftware 5.1's rule: the point three quarters along the flat panel between its
+    /// corners on the mean line (spanwise centre), normal from the panel's own diagonals. The
+    /// panel's slope is the camber slope at its mid-chord, not at the collocation point:
+    /// first order in the chordwise panel size on a cambered wing. For peer comparisons.
+    PanelThreeQuarter,
+}
+
 /// Discretisation of a half wing.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LatticeSpec {
@@ -232,6 +255,8 @@ pub struct LatticeSpec {
     pub chordwise_spacing: Spacing,
     /// Half wing with image, or full wing.
     pub symmetry: Symmetry,
+    /// Collocation rule (default [`Collocation::RingCentroid`], the dissertation's).
+    pub collocation: Collocation,
 }
 
 /// The undeformed wing: panel corners on the camber surface and the Katz & Plotkin ring
@@ -259,6 +284,11 @@ pub struct WingGeometry {
     /// The solver places the last ring row's trailing segment behind them
     /// ([`crate::TrailingEdgeRow`]).
     pub trailing_edge: Vec<[f64; 3]>,
+    /// Panel corners on the camber surface (same grid layout as `nodes`); the normals come from
+    /// them under [`Collocation::PanelThreeQuarter`].
+    pub panel_nodes: Vec<[f64; 3]>,
+    /// Collocation rule of the control points and panel frames.
+    pub collocation: Collocation,
     /// Full-wing planform area `S` (both halves).
     pub area: f64,
     /// Full span.
@@ -350,10 +380,25 @@ impl WingGeometry {
                     p[0] += 0.25 * k[0];
                     p[1] += 0.25 * k[1];
                 }
-                let (xle, ch) = planform.at(p[1].abs());
-                p[2] = ch * camber.z((p[0] - xle) / ch);
+                match spec.collocation {
+                    Collocation::RingCentroid => {
+                        let (xle, ch) = planform.at(p[1].abs());
+                        p[2] = ch * camber.z((p[0] - xle) / ch);
+                    }
+                    Collocation::PanelThreeQuarter => {
+                        let (a, b) = (corner(i, ys[j]), corner(i + 1, ys[j]));
+                        let (a2, b2) = (corner(i, ys[j + 1]), corner(i + 1, ys[j + 1]));
+                        for d in 0..3 {
+                            p[d] = 0.5 * (a[d] + a2[d] + 0.75 * (b[d] - a[d] + b2[d] - a2[d]));
+                        }
+                    }
+                }
                 control_points.push(p);
             }
+        }
+        let mut panel_nodes = Vec::with_capacity((nc + 1) * (ns + 1));
+        for i in 0..=nc {
+            panel_nodes.extend(ys.iter().map(|&y| corner(i, y)));
         }
         let root_chord = planform.at(0.0).1;
         let trailing_edge = ys.iter().map(|&y| corner(nc, y)).collect();
@@ -363,6 +408,8 @@ impl WingGeometry {
             symmetry: spec.symmetry,
             nodes,
             control_points,
+            panel_nodes,
+            collocation: spec.collocation,
             trailing_edge,
             area: 2.0 * planform.half_area(),
             span: 2.0 * b2,

@@ -12,8 +12,11 @@
 //!   swept, tapered), cambered by NACA 4-digit mean lines ([`Camber`]). Ring vortices follow
 //!   Katz & Plotkin: each ring's leading segment lies on its panel's quarter chord, its control
 //!   point (ring centroid, Figure 5.1) near the three-quarter chord; normals and tangents by the
-//!   diagonals (Eqs. 5.1–5.2). Half wing with the root-plane image ([`Symmetry::HalfWithImage`])
-//!   or both halves.
+//!   diagonals (Eqs. 5.1–5.2). [`Collocation::PanelThreeQuarter`] switches to PteraSoftware's
+//!   rule (3/4 of the flat panel, the panel's normal; first order on cambered wings, identical on
+//!   flat ones). Half wing with the root-plane image ([`Symmetry::HalfWithImage`]) or both
+//!   halves; the imaged half keeps its root nodes on the symmetry plane when it flaps, so the
+//!   root edge carries no net vorticity (the wing stays closed).
 //! * **Segments** (Eq. 5.3 via `uvlm-core`): every segment shared by two rings is stored once
 //!   with the difference of their circulations ([`lattice`]), for the bound lattice, the
 //!   influence matrix and the wake — about half the work of ring-by-ring evaluation.
@@ -59,7 +62,9 @@ pub mod vtk;
 
 pub use cases::{CaseResult, FlappingCase};
 pub use error::Uvlm3dError;
-pub use geometry::{Camber, LatticeSpec, Planform, Section, Spacing, Symmetry, WingGeometry};
+pub use geometry::{
+    Camber, Collocation, LatticeSpec, Planform, Section, Spacing, Symmetry, WingGeometry,
+};
 pub use loads::{Coefficients, LoadMethod, PanelFrame, cycle_mean};
 pub use sheet::{SheetSources, add_sheet_velocity};
 pub use solver::{SimulationConfig, StepRecord, TrailingEdgeRow, UnsteadyVlm, WakeModel};

@@ -143,6 +143,8 @@ pub struct UnsteadyVlm {
     // current wing state
     nodes: Vec<[f64; 3]>,
     node_vel: Vec<[f64; 3]>,
+    /// Moved panel corners (only under [`crate::Collocation::PanelThreeQuarter`]).
+    panel_nodes: Vec<[f64; 3]>,
     frames: Vec<PanelFrame>,
     gamma: Vec<f64>,
     gamma_prev: Vec<f64>,
@@ -239,6 +241,10 @@ impl UnsteadyVlm {
         Ok(Self {
             nodes: geom.nodes.clone(),
             node_vel: vec![[0.0; 3]; geom.nodes.len()],
+            panel_nodes: match geom.collocation {
+                crate::Collocation::RingCentroid => Vec::new(),
+                crate::Collocation::PanelThreeQuarter => geom.panel_nodes.clone(),
+            },
             frames: vec![PanelFrame::default(); nr],
             gamma: vec![0.0; nr],
             gamma_prev: vec![0.0; nr],
@@ -505,6 +511,11 @@ impl UnsteadyVlm {
                 self.node_vel[k][1] = 0.0;
             }
         }
+        if !self.panel_nodes.is_empty() {
+            for (k, x0) in self.geom.panel_nodes.iter().enumerate() {
+                self.panel_nodes[k] = self.kin.point(&f, *x0)?.position;
+            }
+        }
         let (nc, ns) = (self.geom.nc, self.geom.ns);
         for c in self.cp.iter_mut() {
             c.clear();
@@ -514,11 +525,17 @@ impl UnsteadyVlm {
                 let k = i * ns + j;
                 let s = self.kin.point(&f, self.geom.control_points[k])?;
                 let g = &self.geom;
+                // the ring's corners, or the panel's under PanelThreeQuarter
+                let pts = if self.panel_nodes.is_empty() {
+                    &self.nodes
+                } else {
+                    &self.panel_nodes
+                };
                 let c = [
-                    self.nodes[g.node(i, j)],
-                    self.nodes[g.node(i, j + 1)],
-                    self.nodes[g.node(i + 1, j + 1)],
-                    self.nodes[g.node(i + 1, j)],
+                    pts[g.node(i, j)],
+                    pts[g.node(i, j + 1)],
+                    pts[g.node(i + 1, j + 1)],
+                    pts[g.node(i + 1, j)],
                 ];
                 self.frames[k] = PanelFrame::new(c, s.position, s.velocity);
                 self.cp[0].push(s.position[0]);

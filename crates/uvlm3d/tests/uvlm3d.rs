@@ -8,8 +8,9 @@ use kinematics::spline::TimeLaw;
 use kinematics::wing3d::WingKinematics3d;
 use uvlm_core::{Core3d, ring_velocity};
 use uvlm3d::{
-    Camber, FlappingCase, LatticeSpec, PanelFrame, Planform, Section, SimulationConfig, Spacing,
-    Symmetry, TrailingEdgeRow, UnsteadyVlm, Uvlm3dError, WakeModel, WingGeometry, steady_vlm,
+    Camber, Collocation, FlappingCase, LatticeSpec, PanelFrame, Planform, Section,
+    SimulationConfig, Spacing, Symmetry, TrailingEdgeRow, UnsteadyVlm, Uvlm3dError, WakeModel,
+    WingGeometry, steady_vlm,
 };
 
 fn rect(ar: f64, nc: usize, ns: usize, sym: Symmetry) -> WingGeometry {
@@ -22,6 +23,7 @@ fn rect(ar: f64, nc: usize, ns: usize, sym: Symmetry) -> WingGeometry {
             spacing: Spacing::Uniform,
             chordwise_spacing: Spacing::Uniform,
             symmetry: sym,
+            collocation: Default::default(),
         },
     )
     .unwrap()
@@ -110,6 +112,7 @@ fn cambered_wing_zero_lift_angle_tends_to_thin_airfoil_theory() {
                 spacing: Spacing::Uniform,
                 chordwise_spacing: Spacing::Uniform,
                 symmetry: Symmetry::HalfWithImage,
+                collocation: Default::default(),
             },
         )
         .unwrap();
@@ -126,6 +129,80 @@ fn cambered_wing_zero_lift_angle_tends_to_thin_airfoil_theory() {
         reference.to_degrees()
     );
     assert!(err(a24) < err(a12), "{} {}", err(a12), err(a24));
+}
+
+#[test]
+fn collocation_rules_agree_on_a_flat_wing_and_converge_together_on_a_cambered_one() {
+    // Flat wing, uniform panels: the ring centroid is the panel's 3/4-chord point and both
+    // normals are the plate's, so the two rules are the same discretisation (round-off).
+    let flat = |col: Collocation| {
+        FlappingCase {
+            chordwise: 4,
+            spanwise: 8,
+            steps_per_cycle: 24,
+            cycles: 1,
+            wake: WakeModel::Prescribed,
+            collocation: col,
+            ..FlappingCase::table_5_1()
+        }
+        .run()
+        .unwrap()
+        .kutta_joukowski
+    };
+    let (a, b) = (
+        flat(Collocation::RingCentroid),
+        flat(Collocation::PanelThreeQuarter),
+    );
+    assert!(
+        (a.cl - b.cl).abs() < 1e-10 && (a.ct - b.ct).abs() < 1e-10,
+        "{a:?} {b:?}"
+    );
+    // 83XX, AR 6, steady, α = 0 (camber lift only). Measured C_L: ring rule 0.5548 / 0.5768 /
+    // 0.5842 (0.5867 at 48), panel rule 0.5105 / 0.5498 / 0.5691 (0.5786) at 6 / 12 / 24
+    // chordwise panels: both approach ≈ 0.59, the gap shrinking 1.64× then 1.79× per
+    // refinement (→ 2, first-order panel rule). Required: > 1.5× per refinement.
+    let cl0 = |nc: usize, col: Collocation| {
+        let g = FlappingCase {
+            camber: Camber::naca4(8, 3).unwrap(),
+            chordwise: nc,
+            collocation: col,
+            ..FlappingCase::table_5_1()
+        }
+        .build()
+        .unwrap()
+        .geometry()
+        .clone();
+        steady_vlm(&g, 0.0, 1000.0).unwrap().cl
+    };
+    let gap: Vec<f64> = [6, 12, 24]
+        .iter()
+        .map(|&nc| cl0(nc, Collocation::RingCentroid) - cl0(nc, Collocation::PanelThreeQuarter))
+        .collect();
+    assert!(gap.iter().all(|g| *g > 0.0), "{gap:?}");
+    assert!(gap[0] > 1.5 * gap[1] && gap[1] > 1.5 * gap[2], "{gap:?}");
+    // Peer check: PteraSoftware 5.1's steady ring VLM on the same wing (exact thin mean line,
+    // uniform chordwise spacing, 20 spanwise panels per half, benches/ptera/ptera_case.py
+    // conventions; coefficients on the whole planform) gives C_L(0°) = 0.51045 (6 chordwise),
+    // 0.56910 (24) and C_L(4°) = 0.80771, C_Di(4°) = 0.034885 (6). Our panel rule reproduces
+    // them to ≤ 0.05 % (measured 0.000 % / 0.008 % / 0.005 % / 0.05 %); the residual is PteraSoftware's
+    // arc-length (not x-) uniform panel points on the mean line. Held to 0.2 %.
+    let rel = |a: f64, b: f64| (a / b - 1.0).abs();
+    assert!(rel(cl0(6, Collocation::PanelThreeQuarter), 0.51045) < 2e-3);
+    assert!(rel(cl0(24, Collocation::PanelThreeQuarter), 0.56910) < 2e-3);
+    let g = FlappingCase {
+        camber: Camber::naca4(8, 3).unwrap(),
+        collocation: Collocation::PanelThreeQuarter,
+        ..FlappingCase::table_5_1()
+    }
+    .build()
+    .unwrap()
+    .geometry()
+    .clone();
+    let s4 = steady_vlm(&g, 4f64.to_radians(), 1000.0).unwrap();
+    assert!(
+        rel(s4.cl, 0.80771) < 2e-3 && rel(s4.cdi, 0.034885) < 2e-3,
+        "{s4:?}"
+    );
 }
 
 #[test]
@@ -323,6 +400,7 @@ fn bad_inputs_are_errors_not_nan() {
         spacing: Spacing::Uniform,
         chordwise_spacing: Spacing::Uniform,
         symmetry: Symmetry::Full,
+        collocation: Default::default(),
     };
     assert!(matches!(
         WingGeometry::new(&p, Camber::Flat, spec),

@@ -166,6 +166,7 @@ impl Study for Ch5ValidationStudy {
                 spacing: Spacing::Uniform,
                 chordwise_spacing: Spacing::Uniform,
                 symmetry: Symmetry::HalfWithImage,
+                collocation: Default::default(),
             },
         )
         .map_err(StudyError::model)?;
