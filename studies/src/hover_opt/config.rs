@@ -400,6 +400,15 @@ pub struct OptimSettings {
     pub gcmma_max_iterations: usize,
     /// GCMMA KKT tolerance.
     pub gcmma_kkt_tolerance: f64,
+    /// GCMMA's conservativeness test `f̃ + tol·(1 + |f|) ≥ f`
+    /// (`optim_mma::MmaSettings::conservative_tolerance`), in both the hybrid's local stage and
+    /// GCMMA alone. Default 0.01 = the measured resolution of the 2nd-cycle objective (L̄*
+    /// jumps by ~0.01 where a wake vortex passes a control point; P̄ ~1 %; the same 1 % counts
+    /// as "the same power" in docs/chapter4-hover.md): a test stricter than the function's
+    /// resolution passes only by shrinking the step to nothing. `1e-12` is optim-mma's default
+    /// (a round-off allowance, for smooth functions). Range [0, 0.5].
+    #[serde(default = "default_conservative_tolerance")]
+    pub gcmma_conservative_tolerance: f64,
     /// Step of the forward finite differences, as a fraction of each variable's range.
     pub fd_relative_step: f64,
     /// Cycles simulated per optimiser evaluation; the last one is averaged. The default 2
@@ -431,6 +440,10 @@ pub struct OptimSettings {
     pub hybrid_start_separation: f64,
 }
 
+fn default_conservative_tolerance() -> f64 {
+    0.01
+}
+
 fn default_local_starts() -> usize {
     4
 }
@@ -448,6 +461,7 @@ impl Default for OptimSettings {
             direct_max_iterations: 60,
             gcmma_max_iterations: 40,
             gcmma_kkt_tolerance: 1e-4,
+            gcmma_conservative_tolerance: default_conservative_tolerance(),
             // 1 % of each range: the loads of a free-wake run jump by ~0.01 in L̄* where a vortex
             // passes a control point or is relocated off the plate, so smaller steps measure
             // those jumps instead of the slope (measured, docs/chapter4-hover.md).
@@ -492,6 +506,12 @@ impl OptimSettings {
             self.gcmma_kkt_tolerance,
             0.0,
             1e3,
+        )?;
+        check::in_range(
+            "optim.gcmma_conservative_tolerance",
+            self.gcmma_conservative_tolerance,
+            0.0,
+            0.5,
         )?;
         check::in_range("optim.fd_relative_step", self.fd_relative_step, 1e-10, 0.1)?;
         check::int_range("optim.cycles", self.cycles, 1, 100)?;

@@ -71,6 +71,14 @@ fn gcmma_stopping(s: &OptimSettings) -> StoppingRules {
     }
 }
 
+/// GCMMA settings of both arms: optim-mma's defaults with the study's conservativeness tolerance.
+fn gcmma_settings(s: &OptimSettings) -> MmaSettings {
+    MmaSettings {
+        conservative_tolerance: s.gcmma_conservative_tolerance,
+        ..MmaSettings::default()
+    }
+}
+
 /// Outcome of the hybrid: the chosen local run and every local run.
 #[derive(Debug, Clone)]
 pub struct HybridOutcome {
@@ -169,7 +177,7 @@ pub fn run_hybrid(
             max_evaluations: Some(s.direct_max_evaluations),
             ..Default::default()
         },
-        local: MmaSettings::default(),
+        local: gcmma_settings(s),
         local_stopping: gcmma_stopping(s),
         local_starts: s.hybrid_local_starts,
         start_separation: s.hybrid_start_separation,
@@ -276,7 +284,7 @@ pub fn run_gcmma(
     let mut progress = Vec::new();
     let res = Executor::new(
         &hp,
-        Gcmma::with_settings(mb, MmaSettings::default()),
+        Gcmma::with_settings(mb, gcmma_settings(s)),
         hp.to_unit(x0),
     )
     .stopping(gcmma_stopping(s))
