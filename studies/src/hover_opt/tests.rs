@@ -137,6 +137,11 @@ fn config_errors_name_the_field() {
     c.bounds.lower[5] = 4.0; // lower == upper
     let e = c.validate().unwrap_err().to_string();
     assert!(e.contains("bounds.upper[5]"), "{e}");
+
+    let mut c = HoverOptConfig::default();
+    c.optim.gcmma_conservative_tolerance = 0.8; // allowed [0, 0.5]
+    let e = c.validate().unwrap_err().to_string();
+    assert!(e.contains("optim.gcmma_conservative_tolerance"), "{e}");
 }
 
 #[test]
