@@ -501,12 +501,14 @@ impl UnsteadyVlm {
             self.nodes[k] = s.position;
             self.node_vel[k] = s.velocity;
         }
-        if self.image() {
-            // Flapping about the root x-axis moves root points with z ≠ 0 (camber) out of the
-            // symmetry plane; keep the root nodes on it so that the wing and its image neither
-            // overlap nor leave a gap.
-            for i in 0..=self.geom.nc {
-                let k = self.geom.node(i, 0);
+        // Flapping about the root x-axis moves root points with z ≠ 0 (camber) out of the
+        // symmetry plane. Keep the root nodes (undeformed y = 0: the imaged half's first
+        // column, the full wing's shared middle column) on it, so that the two halves neither
+        // overlap nor leave a gap and the root edge carries no net vorticity. (A lattice per
+        // half whose root edges separate instead, as in PteraSoftware, puts a spurious
+        // root-vortex pair there: docs/chapter5-uvlm3d.md.)
+        for (k, x0) in self.geom.nodes.iter().enumerate() {
+            if x0[1] == 0.0 {
                 self.nodes[k][1] = 0.0;
                 self.node_vel[k][1] = 0.0;
             }
@@ -514,6 +516,9 @@ impl UnsteadyVlm {
         if !self.panel_nodes.is_empty() {
             for (k, x0) in self.geom.panel_nodes.iter().enumerate() {
                 self.panel_nodes[k] = self.kin.point(&f, *x0)?.position;
+                if x0[1] == 0.0 {
+                    self.panel_nodes[k][1] = 0.0;
+                }
             }
         }
         let (nc, ns) = (self.geom.nc, self.geom.ns);

@@ -311,6 +311,33 @@ fn half_wing_with_image_equals_full_wing() {
 }
 
 #[test]
+fn cambered_half_wing_with_image_equals_full_wing() {
+    // A cambered wing flapping about the root x-axis moves its root points with z ≠ 0 off the
+    // symmetry plane (y = −z sin φ). Both models keep the root closed on the plane (the root
+    // nodes of the explicit full wing are shared by its halves), so they must agree as for the
+    // flat plate.
+    let mut c = FlappingCase::table_5_1();
+    c.camber = Camber::naca4(8, 3).unwrap();
+    c.spanwise = 6;
+    c.chordwise = 3;
+    c.steps_per_cycle = 16;
+    c.cycles = 1;
+    let a = c.run().unwrap();
+    c.symmetry = Symmetry::Full;
+    let b = c.run().unwrap();
+    for (x, y) in a.history.iter().zip(&b.history) {
+        assert!(
+            (x.kutta_joukowski.cl - y.kutta_joukowski.cl).abs() < 1e-8,
+            "{} {}",
+            x.kutta_joukowski.cl,
+            y.kutta_joukowski.cl
+        );
+        assert!((x.kutta_joukowski.ct - y.kutta_joukowski.ct).abs() < 1e-8);
+        assert!((x.katz_plotkin.cp - y.katz_plotkin.cp).abs() < 1e-8);
+    }
+}
+
+#[test]
 fn flapping_flat_plate_produces_thrust_and_symmetric_lift() {
     // α = 0 flat plate: lift averages to zero over a cycle by symmetry (up/down strokes mirror),
     // thrust and input power are positive, efficiency in (0, 1).
