@@ -206,6 +206,58 @@ fn collocation_rules_agree_on_a_flat_wing_and_converge_together_on_a_cambered_on
 }
 
 #[test]
+fn plunging_high_aspect_ratio_wing_approaches_garrick_thrust() {
+    // Garrick (1936, NACA Rep. 567): a flat plate plunging with amplitude h₀ at reduced
+    // frequency k = ωb/U has mean thrust (leading-edge suction plus the tilted lift)
+    // C̄_T = π k² (h₀/b)² (F² + G²) = 4π k² (h₀/c)² |C(k)|², C(k) = F + iG Theodorsen's function;
+    // C(0.5) = 0.597936 − 0.150710 i (Bessel-function evaluation; NACA Rep. 496 tables 0.5979,
+    // −0.1507). Small amplitude h₀ = 0.05 c at k = 0.5 (peak induced incidence 0.05 rad), so
+    // linear theory applies: C̄_T = 0.0029864. Rectangular wings of AR 20 and 40, 8 chordwise
+    // panels, one spanwise panel per chord, 60 steps per cycle, prescribed (planar) wake, last
+    // of 4 cycles. The 3-D deficit falls like 1/AR (measured from AR 10 to 80: 0.002638,
+    // 0.002772, 0.002839, 0.002870 with Kutta–Joukowski loads), so the two are extrapolated to
+    // AR → ∞: measured KJ 0.002896 (−3.0 %), Katz & Plotkin 0.003048 (+2.1 %); the residual is
+    // the time step (KJ +2.5 % from 48 to 60 steps per cycle). Both held to 5 %, and the thrust
+    // must grow with AR (less tip loss).
+    let garrick = 4.0
+        * std::f64::consts::PI
+        * 0.25
+        * 0.05f64.powi(2)
+        * (0.597936f64.powi(2) + 0.150710f64.powi(2));
+    assert!((garrick - 0.0029864).abs() < 1e-7, "{garrick}");
+    let run = |ar: f64, ns: usize| {
+        FlappingCase {
+            aspect_ratio: ar,
+            spanwise: ns,
+            chordwise: 8,
+            alpha_deg: 0.0,
+            flap_deg: 0.0,
+            plunge_chords: 0.05,
+            k: 0.5,
+            steps_per_cycle: 60,
+            cycles: 4,
+            wake: WakeModel::Prescribed,
+            ..FlappingCase::table_5_1()
+        }
+        .run()
+        .unwrap()
+    };
+    let (a20, a40) = (run(20.0, 20), run(40.0, 40));
+    for (name, c20, c40) in [
+        ("KJ", a20.kutta_joukowski.ct, a40.kutta_joukowski.ct),
+        ("KP", a20.katz_plotkin.ct, a40.katz_plotkin.ct),
+    ] {
+        let limit = 2.0 * c40 - c20;
+        assert!(
+            (limit / garrick - 1.0).abs() < 0.05,
+            "{name}: AR 20 {c20}, AR 40 {c40}, AR → ∞ {limit} vs Garrick {garrick}"
+        );
+        // less 3-D (tip) loss on the longer wing
+        assert!(c40 > c20, "{name}: {c20} {c40}");
+    }
+}
+
+#[test]
 fn shared_edge_matrix_equals_ring_by_ring_solve() {
     // The steady solver assembles its influence matrix edge by edge (each shared segment once);
     // an independent ring-by-ring assembly with uvlm-core's ring_velocity must give the same
