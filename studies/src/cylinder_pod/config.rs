@@ -48,7 +48,9 @@ impl Default for GenerateCase {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct CylinderPodConfig {
-    /// Steady-inflow snapshot directory (`ch2-cylinder-cfd` writes `<out>/steady`).
+    /// Steady-inflow snapshot directory (`ch2-cylinder-cfd` writes `<out>/steady`). The default
+    /// `results/ch2-cylinder-cfd/steady`, when it holds no set, falls back to
+    /// `<this study's out>/../ch2-cylinder-cfd/steady` (the layout of `reproduce --out DIR`).
     pub snapshot_dir: String,
     /// Pulsating-inflow snapshot directory; empty string: skip the unsteady-inflow part.
     pub pulsating_dir: String,

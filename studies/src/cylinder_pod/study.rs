@@ -24,9 +24,39 @@ fn exists(dir: &str) -> bool {
     !dir.is_empty() && Path::new(dir).join("description.json").is_file()
 }
 
+/// `given`, or — when it is the default location (`results/ch2-cylinder-cfd/<set>`) and holds no
+/// snapshot set — the `ch2-cylinder-cfd` output next to this study's own output folder
+/// (`<out>/../ch2-cylinder-cfd/<set>`), where `reproduce --out DIR` and
+/// `--out DIR/ch2-cylinder-pod` runs put it. An explicit, non-default path is never replaced.
+fn locate(given: &str, default: &str, out: &Path, set: &str) -> String {
+    if given != default || exists(given) {
+        return given.to_string();
+    }
+    match out.parent() {
+        Some(root) => {
+            let sibling = root.join("ch2-cylinder-cfd").join(set);
+            let sibling = sibling.to_string_lossy().into_owned();
+            if exists(&sibling) {
+                sibling
+            } else {
+                given.to_string()
+            }
+        }
+        None => given.to_string(),
+    }
+}
+
 /// The directories to read, generating the coarse sets into `<out>/snapshots/` if asked.
 fn resolve_dirs(cfg: &CylinderPodConfig, out: &Path) -> Result<(PathBuf, PathBuf), StudyError> {
-    let (s_ok, p_ok) = (exists(&cfg.snapshot_dir), exists(&cfg.pulsating_dir));
+    let defaults = CylinderPodConfig::default();
+    let snapshot_dir = locate(&cfg.snapshot_dir, &defaults.snapshot_dir, out, "steady");
+    let pulsating_dir = locate(
+        &cfg.pulsating_dir,
+        &defaults.pulsating_dir,
+        out,
+        "pulsating",
+    );
+    let (s_ok, p_ok) = (exists(&snapshot_dir), exists(&pulsating_dir));
     let gen_root = out.join("snapshots");
     let (gs, gp) = (gen_root.join("steady"), gen_root.join("pulsating"));
     if (!s_ok || !p_ok) && cfg.generate_if_missing {
@@ -53,8 +83,8 @@ fn resolve_dirs(cfg: &CylinderPodConfig, out: &Path) -> Result<(PathBuf, PathBuf
         }
     };
     Ok((
-        pick(&cfg.snapshot_dir, s_ok, &gs, "snapshot_dir")?,
-        pick(&cfg.pulsating_dir, p_ok, &gp, "pulsating_dir")?,
+        pick(&snapshot_dir, s_ok, &gs, "snapshot_dir")?,
+        pick(&pulsating_dir, p_ok, &gp, "pulsating_dir")?,
     ))
 }
 
@@ -1196,4 +1226,30 @@ fn pulsating(
         )?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_snapshot_dirs_fall_back_to_the_sibling_cfd_output_only() {
+        // `reproduce --out DIR` writes the CFD sets to DIR/ch2-cylinder-cfd/<set> and runs this
+        // study with out = DIR/ch2-cylinder-pod: the default (cwd-relative) location must then
+        // resolve to the sibling; an explicit path is never replaced.
+        let root = std::env::temp_dir().join(format!("aerorom-pod-locate-{}", std::process::id()));
+        let set = root.join("ch2-cylinder-cfd").join("steady");
+        std::fs::create_dir_all(&set).unwrap();
+        std::fs::write(set.join("description.json"), "{}").unwrap();
+        let out = root.join("ch2-cylinder-pod");
+        let d = CylinderPodConfig::default();
+        let found = locate(&d.snapshot_dir, &d.snapshot_dir, &out, "steady");
+        assert_eq!(PathBuf::from(&found), set);
+        // no pulsating set next to it: the default stays (and is then reported as missing)
+        let kept = locate(&d.pulsating_dir, &d.pulsating_dir, &out, "pulsating");
+        assert_eq!(kept, d.pulsating_dir);
+        let explicit = "/nonexistent/steady";
+        assert_eq!(locate(explicit, &d.snapshot_dir, &out, "steady"), explicit);
+        std::fs::remove_dir_all(&root).unwrap();
+    }
 }
