@@ -122,7 +122,7 @@ impl PoissonSolver {
     }
 
     /// Solve the θ-mean mode from the wall instead of with Dirichlet values at both ends (the
-    /// far-field mean of ψ then floats); `r` are the radii of the rows. See [`march_mean_mode`].
+    /// far-field mean of ψ then floats); `r` are the radii of the rows. The private `march_mean_mode` does the march.
     pub fn with_mean_from_wall(mut self, r: &[f64]) -> Self {
         self.mean_wall = Some(r.iter().map(|r| r * r).collect());
         self

@@ -3,7 +3,7 @@
 //!
 //! `uvlm-core`'s generic kernel treats every segment on its own: two square roots (`|r₁|`,
 //! `|r₂|`) per segment–point interaction, plus one for a Vatistas core. On the wake sheet each
-//! node is shared by up to four segments, so for a block of [`TB`] targets the distances
+//! node is shared by up to four segments, so for a block of `TB` (16) targets the distances
 //! `r = P − N` and `|r|` are computed once per **node** and row by row (two node rows of a
 //! block stay in L1); the spanwise segments of a row (`j → j + 1`) and the chordwise segments
 //! to the previous row (`(m, j) → (m − 1, j)`) then read them. Eq. 5.3 is evaluated as

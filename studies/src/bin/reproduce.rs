@@ -16,7 +16,7 @@ struct Args {
     /// Reduced-resolution runs (minutes instead of the full cases).
     #[arg(long)]
     quick: bool,
-    /// Root output folder; each study writes into DIR/<name>/.
+    /// Root output folder; each study writes into `DIR/<name>/`.
     #[arg(long, value_name = "DIR", default_value = "results")]
     out: PathBuf,
     /// Run only these studies (binary names).
