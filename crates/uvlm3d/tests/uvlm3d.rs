@@ -343,11 +343,11 @@ fn impulsive_start_converges_to_steady_vlm() {
     }
 }
 
-#[test]
-fn half_wing_with_image_equals_full_wing() {
-    // Symmetric flapping: the image model and the explicit full wing solve the same problem;
-    // their coefficients agree to round-off amplified by the free-wake integration.
+/// Runs a small flapping case with the root image and as an explicit full wing and requires
+/// equal histories: both model the same closed wing.
+fn assert_image_equals_full(camber: Camber) {
     let mut c = FlappingCase::table_5_1();
+    c.camber = camber;
     c.spanwise = 6;
     c.chordwise = 3;
     c.steps_per_cycle = 16;
@@ -356,10 +356,18 @@ fn half_wing_with_image_equals_full_wing() {
     c.symmetry = Symmetry::Full;
     let b = c.run().unwrap();
     for (x, y) in a.history.iter().zip(&b.history) {
-        assert!((x.kutta_joukowski.cl - y.kutta_joukowski.cl).abs() < 1e-8);
-        assert!((x.kutta_joukowski.ct - y.kutta_joukowski.ct).abs() < 1e-8);
+        let (p, q) = (x.kutta_joukowski, y.kutta_joukowski);
+        assert!((p.cl - q.cl).abs() < 1e-8, "{camber:?}: {} {}", p.cl, q.cl);
+        assert!((p.ct - q.ct).abs() < 1e-8, "{camber:?}: {} {}", p.ct, q.ct);
         assert!((x.katz_plotkin.cp - y.katz_plotkin.cp).abs() < 1e-8);
     }
+}
+
+#[test]
+fn half_wing_with_image_equals_full_wing() {
+    // Symmetric flapping: the image model and the explicit full wing solve the same problem;
+    // their coefficients agree to round-off amplified by the free-wake integration.
+    assert_image_equals_full(Camber::Flat);
 }
 
 #[test]
@@ -367,26 +375,8 @@ fn cambered_half_wing_with_image_equals_full_wing() {
     // A cambered wing flapping about the root x-axis moves its root points with z ≠ 0 off the
     // symmetry plane (y = −z sin φ). Both models keep the root closed on the plane (the root
     // nodes of the explicit full wing are shared by its halves), so they must agree as for the
-    // flat plate.
-    let mut c = FlappingCase::table_5_1();
-    c.camber = Camber::naca4(8, 3).unwrap();
-    c.spanwise = 6;
-    c.chordwise = 3;
-    c.steps_per_cycle = 16;
-    c.cycles = 1;
-    let a = c.run().unwrap();
-    c.symmetry = Symmetry::Full;
-    let b = c.run().unwrap();
-    for (x, y) in a.history.iter().zip(&b.history) {
-        assert!(
-            (x.kutta_joukowski.cl - y.kutta_joukowski.cl).abs() < 1e-8,
-            "{} {}",
-            x.kutta_joukowski.cl,
-            y.kutta_joukowski.cl
-        );
-        assert!((x.kutta_joukowski.ct - y.kutta_joukowski.ct).abs() < 1e-8);
-        assert!((x.katz_plotkin.cp - y.katz_plotkin.cp).abs() < 1e-8);
-    }
+    // flat plate (before the full wing's root was clamped too: 1.5e-5 relative in C_L).
+    assert_image_equals_full(Camber::naca4(8, 3).unwrap());
 }
 
 #[test]
