@@ -39,6 +39,13 @@ fn bad_input_names_the_field() {
             },
             "plunge_k",
         ),
+        (
+            Ch5ValidationConfig {
+                collocation: "vertex".into(),
+                ..base.clone()
+            },
+            "collocation",
+        ),
     ] {
         let e = c.validate().unwrap_err().to_string();
         assert!(e.contains(field), "{e}");

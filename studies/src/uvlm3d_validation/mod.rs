@@ -17,8 +17,8 @@
 
 use serde::{Deserialize, Serialize};
 use uvlm3d::{
-    Camber, CaseResult, FlappingCase, LatticeSpec, Planform, Spacing, Symmetry, WakeModel,
-    WingGeometry, steady_vlm,
+    Camber, CaseResult, Collocation, FlappingCase, LatticeSpec, Planform, Spacing, Symmetry,
+    WakeModel, WingGeometry, steady_vlm,
 };
 
 use crate::prelude::*;
@@ -47,6 +47,10 @@ pub struct Ch5ValidationConfig {
     pub fig59_alpha_deg: f64,
     /// Run the lattice and time-step convergence study (prescribed wake).
     pub convergence: bool,
+    /// Collocation rule of every run: `"ring"` (default, Section 5.1: ring centroid, Eqs.
+    /// 5.1–5.2 on the ring) or `"panel"` (PteraSoftware's 3/4 of the flat panel with the panel's
+    /// normal; `uvlm3d::Collocation`). Identical on the flat plate.
+    pub collocation: String,
 }
 
 impl Default for Ch5ValidationConfig {
@@ -62,6 +66,7 @@ impl Default for Ch5ValidationConfig {
             plunge_k: vec![0.1, 0.2, 0.4, 0.6, 0.8, 1.0],
             fig59_alpha_deg: 0.0,
             convergence: true,
+            collocation: "ring".into(),
         }
     }
 }
@@ -76,6 +81,12 @@ impl Validate for Ch5ValidationConfig {
             return Err(ConfigError::new(
                 "wake",
                 "must be \"free\" or \"prescribed\"",
+            ));
+        }
+        if self.collocation != "ring" && self.collocation != "panel" {
+            return Err(ConfigError::new(
+                "collocation",
+                "must be \"ring\" or \"panel\"",
             ));
         }
         if self.baseline_method != "kj" && self.baseline_method != "kp" {
@@ -102,6 +113,14 @@ fn wake_model(s: &str) -> WakeModel {
         WakeModel::Prescribed
     } else {
         WakeModel::Free
+    }
+}
+
+fn collocation(s: &str) -> Collocation {
+    if s == "panel" {
+        Collocation::PanelThreeQuarter
+    } else {
+        Collocation::RingCentroid
     }
 }
 
@@ -153,6 +172,7 @@ impl Study for Ch5ValidationStudy {
             steps_per_cycle: cfg.steps_per_cycle,
             cycles: cfg.cycles,
             wake: wake_model(&cfg.wake),
+            collocation: collocation(&cfg.collocation),
             ..FlappingCase::table_5_1()
         };
         let pb = ctx.progress(6, "ch5-validation");
@@ -166,7 +186,7 @@ impl Study for Ch5ValidationStudy {
                 spacing: Spacing::Uniform,
                 chordwise_spacing: Spacing::Uniform,
                 symmetry: Symmetry::HalfWithImage,
-                collocation: Default::default(),
+                collocation: collocation(&cfg.collocation),
             },
         )
         .map_err(StudyError::model)?;
@@ -547,6 +567,7 @@ impl Study for Ch5ValidationStudy {
                     spanwise: ns,
                     steps_per_cycle: spc,
                     wake: WakeModel::Prescribed,
+                    collocation: collocation(&cfg.collocation),
                     ..FlappingCase::table_5_1()
                 };
                 let r = run_case(&c)?;
