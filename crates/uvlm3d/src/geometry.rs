@@ -364,41 +364,35 @@ impl WingGeometry {
                 ]);
             }
         }
-        let mut control_points = Vec::with_capacity(nc * ns);
-        for i in 0..nc {
-            for j in 0..ns {
-                let c = [
-                    nodes[i * (ns + 1) + j],
-                    nodes[i * (ns + 1) + j + 1],
-                    nodes[(i + 1) * (ns + 1) + j + 1],
-                    nodes[(i + 1) * (ns + 1) + j],
-                ];
-                // Centroid; for the camber surface, project back onto the mean line at the
-                // centroid's chord fraction so that the point lies on the wing.
-                let mut p = [0.0; 3];
-                for k in &c {
-                    p[0] += 0.25 * k[0];
-                    p[1] += 0.25 * k[1];
-                }
-                match spec.collocation {
-                    Collocation::RingCentroid => {
-                        let (xle, ch) = planform.at(p[1].abs());
-                        p[2] = ch * camber.z((p[0] - xle) / ch);
-                    }
-                    Collocation::PanelThreeQuarter => {
-                        let (a, b) = (corner(i, ys[j]), corner(i + 1, ys[j]));
-                        let (a2, b2) = (corner(i, ys[j + 1]), corner(i + 1, ys[j + 1]));
-                        for d in 0..3 {
-                            p[d] = 0.5 * (a[d] + a2[d] + 0.75 * (b[d] - a[d] + b2[d] - a2[d]));
-                        }
-                    }
-                }
-                control_points.push(p);
-            }
-        }
         let mut panel_nodes = Vec::with_capacity((nc + 1) * (ns + 1));
         for i in 0..=nc {
             panel_nodes.extend(ys.iter().map(|&y| corner(i, y)));
+        }
+        let idx = |i: usize, j: usize| i * (ns + 1) + j;
+        let mut control_points = Vec::with_capacity(nc * ns);
+        for i in 0..nc {
+            for j in 0..ns {
+                let p = match spec.collocation {
+                    Collocation::RingCentroid => {
+                        // Centroid of the ring; for the camber surface, projected back onto the
+                        // mean line at the centroid's chord fraction so that it lies on the wing.
+                        let c = [idx(i, j), idx(i, j + 1), idx(i + 1, j + 1), idx(i + 1, j)];
+                        let x = c.iter().map(|&k| 0.25 * nodes[k][0]).sum::<f64>();
+                        let y = c.iter().map(|&k| 0.25 * nodes[k][1]).sum::<f64>();
+                        let (xle, ch) = planform.at(y.abs());
+                        [x, y, ch * camber.z((x - xle) / ch)]
+                    }
+                    Collocation::PanelThreeQuarter => {
+                        // three quarters along the flat panel, at its spanwise centre
+                        let (a, b) = (panel_nodes[idx(i, j)], panel_nodes[idx(i + 1, j)]);
+                        let (a2, b2) = (panel_nodes[idx(i, j + 1)], panel_nodes[idx(i + 1, j + 1)]);
+                        std::array::from_fn(|d| {
+                            0.5 * (a[d] + a2[d] + 0.75 * (b[d] - a[d] + b2[d] - a2[d]))
+                        })
+                    }
+                };
+                control_points.push(p);
+            }
         }
         let root_chord = planform.at(0.0).1;
         let trailing_edge = ys.iter().map(|&y| corner(nc, y)).collect();
@@ -426,5 +420,15 @@ impl WingGeometry {
     #[inline]
     pub fn node(&self, i: usize, j: usize) -> usize {
         i * (self.ns + 1) + j
+    }
+
+    /// The undeformed grid whose quadrilaterals give the panel frames (normal, tangent, area;
+    /// Eqs. 5.1–5.2): the ring nodes, or the panel corners under
+    /// [`Collocation::PanelThreeQuarter`]. Same layout as `nodes`.
+    pub fn frame_nodes(&self) -> &[[f64; 3]] {
+        match self.collocation {
+            Collocation::RingCentroid => &self.nodes,
+            Collocation::PanelThreeQuarter => &self.panel_nodes,
+        }
     }
 }

@@ -4,7 +4,7 @@
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::lu::partial_pivoting::{factor, solve};
 use faer::{Mat, MatRef, Par};
-use kinematics::wing3d::WingKinematics3d;
+use kinematics::wing3d::{PointState3d, WingKinematics3d};
 use rayon::prelude::*;
 use uvlm_core::{Core3d, Segments3d};
 
@@ -143,7 +143,7 @@ pub struct UnsteadyVlm {
     // current wing state
     nodes: Vec<[f64; 3]>,
     node_vel: Vec<[f64; 3]>,
-    /// Moved panel corners (only under [`crate::Collocation::PanelThreeQuarter`]).
+    /// Moved panel corners (filled only under [`crate::Collocation::PanelThreeQuarter`]).
     panel_nodes: Vec<[f64; 3]>,
     frames: Vec<PanelFrame>,
     gamma: Vec<f64>,
@@ -198,6 +198,20 @@ fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
 }
 fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// The moved state of the undeformed point `x0`, kept on the symmetry plane when `x0` is a
+/// root point (`y = 0`: the imaged half's first column, the full wing's shared middle column).
+/// Flapping about the root x-axis moves root points with z ≠ 0 (camber) off the plane; keeping
+/// them on it means the two halves neither overlap nor leave a gap and the root edge carries no
+/// net vorticity. (A lattice per half whose root edges separate instead, as in PteraSoftware,
+/// puts a spurious root-vortex pair there: docs/chapter5-uvlm3d.md.)
+fn root_on_plane(x0: [f64; 3], mut s: PointState3d) -> PointState3d {
+    if x0[1] == 0.0 {
+        s.position[1] = 0.0;
+        s.velocity[1] = 0.0;
+    }
+    s
 }
 
 impl UnsteadyVlm {
@@ -497,28 +511,13 @@ impl UnsteadyVlm {
     fn update_wing(&mut self, t: f64) -> Result<(), Uvlm3dError> {
         let f = self.kin.frame(t);
         for (k, x0) in self.geom.nodes.iter().enumerate() {
-            let s = self.kin.point(&f, *x0)?;
+            let s = root_on_plane(*x0, self.kin.point(&f, *x0)?);
             self.nodes[k] = s.position;
             self.node_vel[k] = s.velocity;
         }
-        // Flapping about the root x-axis moves root points with z ≠ 0 (camber) out of the
-        // symmetry plane. Keep the root nodes (undeformed y = 0: the imaged half's first
-        // column, the full wing's shared middle column) on it, so that the two halves neither
-        // overlap nor leave a gap and the root edge carries no net vorticity. (A lattice per
-        // half whose root edges separate instead, as in PteraSoftware, puts a spurious
-        // root-vortex pair there: docs/chapter5-uvlm3d.md.)
-        for (k, x0) in self.geom.nodes.iter().enumerate() {
-            if x0[1] == 0.0 {
-                self.nodes[k][1] = 0.0;
-                self.node_vel[k][1] = 0.0;
-            }
-        }
-        if !self.panel_nodes.is_empty() {
+        if self.geom.collocation == crate::Collocation::PanelThreeQuarter {
             for (k, x0) in self.geom.panel_nodes.iter().enumerate() {
-                self.panel_nodes[k] = self.kin.point(&f, *x0)?.position;
-                if x0[1] == 0.0 {
-                    self.panel_nodes[k][1] = 0.0;
-                }
+                self.panel_nodes[k] = root_on_plane(*x0, self.kin.point(&f, *x0)?).position;
             }
         }
         let (nc, ns) = (self.geom.nc, self.geom.ns);
@@ -530,11 +529,10 @@ impl UnsteadyVlm {
                 let k = i * ns + j;
                 let s = self.kin.point(&f, self.geom.control_points[k])?;
                 let g = &self.geom;
-                // the ring's corners, or the panel's under PanelThreeQuarter
-                let pts = if self.panel_nodes.is_empty() {
-                    &self.nodes
-                } else {
-                    &self.panel_nodes
+                // the ring's corners, or the panel's (`WingGeometry::frame_nodes`)
+                let pts = match g.collocation {
+                    crate::Collocation::RingCentroid => &self.nodes,
+                    crate::Collocation::PanelThreeQuarter => &self.panel_nodes,
                 };
                 let c = [
                     pts[g.node(i, j)],

@@ -37,11 +37,7 @@ pub fn steady_vlm(
     // R_y(α) of Section 5.3 (nose up for α > 0)
     let rot = |p: [f64; 3]| [ca * p[0] + sa * p[2], p[1], -sa * p[0] + ca * p[2]];
     let nodes: Vec<[f64; 3]> = geom.nodes.iter().map(|p| rot(*p)).collect();
-    // frames from the ring's corners, or the panel's under PanelThreeQuarter
-    let frame_nodes: Vec<[f64; 3]> = match geom.collocation {
-        crate::Collocation::RingCentroid => nodes.clone(),
-        crate::Collocation::PanelThreeQuarter => geom.panel_nodes.iter().map(|p| rot(*p)).collect(),
-    };
+    let frame_nodes: Vec<[f64; 3]> = geom.frame_nodes().iter().map(|p| rot(*p)).collect();
     let (nc, ns) = (geom.nc, geom.ns);
     let nr = nc * ns;
     let image = geom.symmetry == Symmetry::HalfWithImage;

@@ -32,18 +32,13 @@ fn locate(given: &str, default: &str, out: &Path, set: &str) -> String {
     if given != default || exists(given) {
         return given.to_string();
     }
-    match out.parent() {
-        Some(root) => {
+    out.parent()
+        .map(|root| {
             let sibling = root.join("ch2-cylinder-cfd").join(set);
-            let sibling = sibling.to_string_lossy().into_owned();
-            if exists(&sibling) {
-                sibling
-            } else {
-                given.to_string()
-            }
-        }
-        None => given.to_string(),
-    }
+            sibling.to_string_lossy().into_owned()
+        })
+        .filter(|sibling| exists(sibling))
+        .unwrap_or_else(|| given.to_string())
 }
 
 /// The directories to read, generating the coarse sets into `<out>/snapshots/` if asked.
