@@ -280,12 +280,9 @@ pub struct WingGeometry {
     pub nodes: Vec<[f64; 3]>,
     /// Control points of the undeformed wing, `nc·ns` points (ring centroids).
     pub control_points: Vec<[f64; 3]>,
-    /// Trailing-edge points of the undeformed wing (`ns + 1`, the panel corners at `x/c = 1`).
-    /// The solver places the last ring row's trailing segment behind them
-    /// ([`crate::TrailingEdgeRow`]).
-    pub trailing_edge: Vec<[f64; 3]>,
-    /// Panel corners on the camber surface (same grid layout as `nodes`); the normals come from
-    /// them under [`Collocation::PanelThreeQuarter`].
+    /// Panel corners on the camber surface (same grid layout as `nodes`; its last row is the
+    /// trailing edge, [`WingGeometry::trailing_edge`]); the normals come from them under
+    /// [`Collocation::PanelThreeQuarter`].
     pub panel_nodes: Vec<[f64; 3]>,
     /// Collocation rule of the control points and panel frames.
     pub collocation: Collocation,
@@ -395,7 +392,6 @@ impl WingGeometry {
             }
         }
         let root_chord = planform.at(0.0).1;
-        let trailing_edge = ys.iter().map(|&y| corner(nc, y)).collect();
         Ok(Self {
             nc,
             ns,
@@ -404,7 +400,6 @@ impl WingGeometry {
             control_points,
             panel_nodes,
             collocation: spec.collocation,
-            trailing_edge,
             area: 2.0 * planform.half_area(),
             span: 2.0 * b2,
             root_chord,
@@ -420,6 +415,13 @@ impl WingGeometry {
     #[inline]
     pub fn node(&self, i: usize, j: usize) -> usize {
         i * (self.ns + 1) + j
+    }
+
+    /// Trailing-edge points of the undeformed wing (`ns + 1`, the panel corners at `x/c = 1`).
+    /// The solver places the last ring row's trailing segment behind them
+    /// ([`crate::TrailingEdgeRow`]).
+    pub fn trailing_edge(&self) -> &[[f64; 3]] {
+        &self.panel_nodes[self.nc * (self.ns + 1)..]
     }
 
     /// The undeformed grid whose quadrilaterals give the panel frames (normal, tangent, area;

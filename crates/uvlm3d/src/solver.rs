@@ -552,7 +552,7 @@ impl UnsteadyVlm {
             let h = frac * self.cfg.dt;
             let u = self.cfg.speed;
             for j in 0..=ns {
-                let s = self.kin.point(&f, self.geom.trailing_edge[j])?;
+                let s = self.kin.point(&f, self.geom.trailing_edge()[j])?;
                 let v = s.velocity;
                 let k = self.geom.node(nc, j);
                 let off = [h * (u - v[0]), -h * v[1], -h * v[2]];

@@ -578,7 +578,7 @@ fn step_fraction_trailing_row_lies_a_fraction_of_the_relative_travel_behind_the_
         assert!((q.nodes()[k0][i] - s.nodes()[k0][i]).abs() < 1e-14);
     }
     let fr = kin().frame(t);
-    let te = kin().point(&fr, s.geometry().trailing_edge[ns]).unwrap();
+    let te = kin().point(&fr, s.geometry().trailing_edge()[ns]).unwrap();
     let want = [
         te.position[0] + f * dt * (1.0 - te.velocity[0]),
         te.position[1] - f * dt * te.velocity[1],
