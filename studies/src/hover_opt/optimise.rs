@@ -294,12 +294,7 @@ pub fn run_gcmma(
         std::ops::ControlFlow::Continue(())
     })
     .run()
-    .map_err(|e| {
-        StudyError::Model(format!(
-            "{e} (last simulation failure: {})",
-            hp.last_error().unwrap_or_else(|| "none".into())
-        ))
-    })?;
+    .map_err(|e| StudyError::Model(failure_text(&hp, &e)))?;
     let (power_mw, lstar) = hp.values(&res.x);
     Ok(RunOutcome {
         label: label.into(),
