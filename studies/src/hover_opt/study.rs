@@ -279,48 +279,44 @@ fn optimise(
     pb.finish_and_clear();
 
     let x = &hyb.x;
-    let rec = |ctx: &mut RunContext, k: &str, v: f64, r: Option<f64>, u: &str, s: &str| {
-        ctx.record(&format!("{name}_{k}"), v, r, u, s)
-    };
     let t = &model.insect.table_design;
-    rec(
-        ctx,
-        "opt_lstar",
-        hyb.lstar,
-        Some(model.insect.table_lstar),
-        "1",
-        "Table 4.3",
-    )?;
-    rec(
-        ctx,
-        "opt_power_mw",
-        hyb.power_mw,
-        Some(model.insect.table_power_mw),
-        "mW",
-        "Table 4.3",
-    )?;
-    rec(ctx, "opt_ax", x[0], Some(t[0]), "c", "Table 4.3")?;
-    rec(ctx, "opt_ay", x[1], Some(t[1]), "c", "Table 4.3")?;
-    rec(ctx, "opt_aeta_deg", x[2], Some(t[2]), "deg", "Table 4.3")?;
-    rec(ctx, "opt_psiy_deg", x[3], Some(t[3]), "deg", "Table 4.3")?;
-    rec(ctx, "opt_psieta_deg", x[4], Some(t[4]), "deg", "Table 4.3")?;
-    rec(ctx, "opt_kappa", x[5], Some(t[5]), "1", "Table 4.3")?;
-    rec(
-        ctx,
-        "evals_direct",
-        hyb.evals_direct as f64,
-        None,
-        "evaluations",
-        "this run",
-    )?;
-    rec(
-        ctx,
-        "evals_gcmma",
-        hyb.evals_gcmma as f64,
-        None,
-        "evaluations",
-        "this run",
-    )?;
+    // `I_*` keys in summary order: (key, value, reference, unit, source).
+    let mut keys: Vec<(&str, f64, Option<f64>, &str, &str)> = vec![
+        (
+            "opt_lstar",
+            hyb.lstar,
+            Some(model.insect.table_lstar),
+            "1",
+            "Table 4.3",
+        ),
+        (
+            "opt_power_mw",
+            hyb.power_mw,
+            Some(model.insect.table_power_mw),
+            "mW",
+            "Table 4.3",
+        ),
+        ("opt_ax", x[0], Some(t[0]), "c", "Table 4.3"),
+        ("opt_ay", x[1], Some(t[1]), "c", "Table 4.3"),
+        ("opt_aeta_deg", x[2], Some(t[2]), "deg", "Table 4.3"),
+        ("opt_psiy_deg", x[3], Some(t[3]), "deg", "Table 4.3"),
+        ("opt_psieta_deg", x[4], Some(t[4]), "deg", "Table 4.3"),
+        ("opt_kappa", x[5], Some(t[5]), "1", "Table 4.3"),
+        (
+            "evals_direct",
+            hyb.evals_direct as f64,
+            None,
+            "evaluations",
+            "this run",
+        ),
+        (
+            "evals_gcmma",
+            hyb.evals_gcmma as f64,
+            None,
+            "evaluations",
+            "this run",
+        ),
+    ];
     // Best feasible GCMMA-alone run (L̄* ≥ 0.999), else the best of all.
     let best = alone
         .iter()
@@ -332,30 +328,23 @@ fn optimise(
                 .min_by(|a, b| a.power_mw.total_cmp(&b.power_mw))
         });
     if let Some(b) = best {
-        rec(
-            ctx,
-            "gcmma_alone_best_power_mw",
-            b.power_mw,
-            None,
-            "mW",
-            "this run",
-        )?;
-        rec(
-            ctx,
-            "gcmma_alone_best_lstar",
-            b.lstar,
-            None,
-            "1",
-            "this run",
-        )?;
-        rec(
-            ctx,
-            "gcmma_alone_evals",
-            b.evals() as f64,
-            None,
-            "evaluations",
-            "this run",
-        )?;
+        keys.extend([
+            (
+                "gcmma_alone_best_power_mw",
+                b.power_mw,
+                None,
+                "mW",
+                "this run",
+            ),
+            ("gcmma_alone_best_lstar", b.lstar, None, "1", "this run"),
+            (
+                "gcmma_alone_evals",
+                b.evals() as f64,
+                None,
+                "evaluations",
+                "this run",
+            ),
+        ]);
     }
     // "The same power": within 1 % of the hybrid's final power (the 2nd-cycle objective's own
     // resolution: a wake vortex passing a control point moves L̄* by ~0.01), at L̄* ≥ 0.999;
@@ -374,84 +363,74 @@ fn optimise(
         offset += r.evals();
     }
     let alone_total: usize = alone.iter().map(RunOutcome::evals).sum();
-    rec(
-        ctx,
-        "hybrid_local_runs",
-        hout.runs.len() as f64,
-        None,
-        "runs",
-        "distinct DIRECT points",
-    )?;
-    rec(
-        ctx,
-        "direct_best_power_mw",
-        hout.direct_best.1,
-        None,
-        "mW",
-        "this run",
-    )?;
-    rec(
-        ctx,
-        "direct_best_lstar",
-        hout.direct_best.2,
-        None,
-        "1",
-        "this run",
-    )?;
-    if let Some(r0) = hout.runs.first() {
-        // The dissertation's procedure: GCMMA from DIRECT's best point only.
-        rec(
-            ctx,
-            "hybrid_single_start_power_mw",
-            r0.power_mw,
+    keys.extend([
+        (
+            "hybrid_local_runs",
+            hout.runs.len() as f64,
+            None,
+            "runs",
+            "distinct DIRECT points",
+        ),
+        (
+            "direct_best_power_mw",
+            hout.direct_best.1,
             None,
             "mW",
-            "first local run of the hybrid",
-        )?;
-        rec(
-            ctx,
-            "hybrid_single_start_lstar",
-            r0.lstar,
+            "this run",
+        ),
+        (
+            "direct_best_lstar",
+            hout.direct_best.2,
             None,
             "1",
-            "first local run of the hybrid",
-        )?;
-        rec(
-            ctx,
-            "hybrid_single_start_evals",
-            r0.evals() as f64,
-            None,
-            "evaluations",
             "this run",
-        )?;
+        ),
+    ]);
+    if let Some(r0) = hout.runs.first() {
+        // The dissertation's procedure: GCMMA from DIRECT's best point only.
+        let first = "first local run of the hybrid";
+        keys.extend([
+            (
+                "hybrid_single_start_power_mw",
+                r0.power_mw,
+                None,
+                "mW",
+                first,
+            ),
+            ("hybrid_single_start_lstar", r0.lstar, None, "1", first),
+            (
+                "hybrid_single_start_evals",
+                r0.evals() as f64,
+                None,
+                "evaluations",
+                "this run",
+            ),
+        ]);
     }
     if let Some(n) = hybrid_to_reach {
-        rec(
-            ctx,
+        keys.push((
             "hybrid_evals_to_best",
             n as f64,
             None,
             "evaluations",
             "DIRECT + local runs until within 1 % of the hybrid power",
-        )?;
+        ));
     }
-    rec(
-        ctx,
+    keys.push((
         "gcmma_alone_total_evals",
         alone_total as f64,
         None,
         "evaluations",
         "all GCMMA-alone runs",
-    )?;
+    ));
     if let Some(n) = alone_to_reach {
-        rec(
-            ctx,
+        keys.push((
             "gcmma_alone_evals_to_hybrid_power",
             n as f64,
             None,
             "evaluations",
             "cumulative over the GCMMA-alone starts",
-        )?;
+        ));
     }
     let reach: Vec<String> = alone
         .iter()
@@ -498,22 +477,14 @@ fn optimise(
     ));
     // Re-check periodicity at the optimum with the adaptive test.
     if let Ok(e) = model.evaluate(x) {
-        rec(
-            ctx,
-            "opt_lstar_periodic_check",
-            e.lstar,
-            None,
-            "1",
-            "periodicity test",
-        )?;
-        rec(
-            ctx,
-            "opt_power_mw_periodic_check",
-            e.power_mw,
-            None,
-            "mW",
-            "periodicity test",
-        )?;
+        let test = "periodicity test";
+        keys.extend([
+            ("opt_lstar_periodic_check", e.lstar, None, "1", test),
+            ("opt_power_mw_periodic_check", e.power_mw, None, "mW", test),
+        ]);
+    }
+    for (k, v, r, u, s) in keys {
+        ctx.record(&format!("{name}_{k}"), v, r, u, s)?;
     }
 
     // Figure 4.7: progress (simulations, power, lift) of every run.
