@@ -243,15 +243,20 @@ pub struct HybridResult {
     pub local: OptimResult,
     /// Index of the chosen run in [`Self::runs`].
     pub chosen: usize,
-    /// Start points of the local runs, in the order they were run (`starts[0]` is DIRECT's best
-    /// point).
-    pub starts: Vec<Vec<f64>>,
-    /// Every local run, in the order of [`Self::starts`] (one entry unless
-    /// [`HybridOptions::local_starts`] > 1), failed ones included under
+    /// Every local run, in the order run (one entry unless [`HybridOptions::local_starts`] > 1;
+    /// `runs[0]` starts at DIRECT's best point), failed ones included under
     /// [`LocalFailure::Skip`].
     pub runs: Vec<LocalRun>,
     /// Every evaluation of both stages, in order.
     pub log: Vec<EvaluationRecord>,
+}
+
+impl HybridResult {
+    /// Start points of the local runs, in the order they were run (`starts()[0]` is DIRECT's
+    /// best point): [`LocalRun::start`] of every run.
+    pub fn starts(&self) -> Vec<&[f64]> {
+        self.runs.iter().map(|r| r.start.as_slice()).collect()
+    }
 }
 
 fn penalized(f: f64, g: &[f64], alpha: &[f64]) -> f64 {
@@ -457,13 +462,13 @@ pub fn hybrid_observed<P: MmaProblem + Sync, O: LocalObserver + ?Sized>(
     // Local stage from the best point(s).
     let starts = local_starts(&log, &global.best_point, bounds, options.local_starts, r);
     let mut runs = Vec::with_capacity(starts.len());
-    for (k, x0) in starts.iter().enumerate() {
+    for (k, x0) in starts.into_iter().enumerate() {
         let logged = Logged {
             problem,
             alpha,
             log: Mutex::new(Vec::new()),
         };
-        observer.start(k, x0);
+        observer.start(k, &x0);
         let gcmma = Gcmma::with_settings(bounds.clone(), options.local.clone());
         let res = Executor::new(&logged, gcmma, x0.clone())
             .stopping(options.local_stopping)
@@ -478,7 +483,7 @@ pub fn hybrid_observed<P: MmaProblem + Sync, O: LocalObserver + ?Sized>(
             (Err(e), LocalFailure::Skip) => Err(e.to_string()),
         };
         runs.push(LocalRun {
-            start: x0.clone(),
+            start: x0,
             outcome,
             log: first..log.len(),
         });
@@ -500,7 +505,6 @@ pub fn hybrid_observed<P: MmaProblem + Sync, O: LocalObserver + ?Sized>(
         global,
         local,
         chosen,
-        starts,
         runs,
         log,
     })

@@ -155,19 +155,19 @@ fn multistart_hybrid_runs_gcmma_from_distinct_direct_points() {
     // Same global stage; the first start is DIRECT's best point and its local run is the
     // single-start hybrid's (deterministic, so the same iterates and evaluation counts).
     assert_eq!(r.global.best_point, single.global.best_point);
-    assert_eq!(r.starts[0], r.global.best_point);
+    assert_eq!(r.starts()[0], r.global.best_point);
     let locals = completed(&r);
     assert_eq!(locals[0].x, single.local.x);
     assert_eq!(locals[0].n_evaluations, single.local.n_evaluations);
     assert_eq!(r.log[..single.log.len()], single.log[..]);
-    assert_eq!(single.starts.len(), 1);
+    assert_eq!(single.starts().len(), 1);
     assert_eq!(single.runs.len(), 1);
     // Three starts, pairwise farther apart than the separation.
-    assert_eq!(r.starts.len(), 3);
+    assert_eq!(r.starts().len(), 3);
     assert_eq!(locals.len(), 3);
     for i in 0..3 {
         for j in 0..i {
-            assert!(camel_distance(&r.starts[i], &r.starts[j]) > 0.1);
+            assert!(camel_distance(r.starts()[i], r.starts()[j]) > 0.1);
         }
     }
     // Every evaluation is logged: the global stage, then each local run in order.
@@ -328,7 +328,8 @@ fn the_observer_sees_every_local_run_with_its_index() {
     assert_eq!(r.chosen, plain.chosen);
     let locals = completed(&r);
     assert_eq!(locals.len(), 3);
-    let expected: Vec<(usize, Vec<f64>)> = r.starts.iter().cloned().enumerate().collect();
+    let expected: Vec<(usize, Vec<f64>)> =
+        r.starts().iter().map(|x| x.to_vec()).enumerate().collect();
     assert_eq!(rec.starts, expected);
     assert_eq!(rec.finished, vec![(0, true), (1, true), (2, true)]);
     // Runs are reported one after the other, each from iteration 0 (its start point) to its
@@ -340,7 +341,7 @@ fn the_observer_sees_every_local_run_with_its_index() {
             rec.states.iter().filter(|s| s.0 == k).collect();
         let its: Vec<usize> = seen.iter().map(|s| s.1).collect();
         assert_eq!(its, (0..=l.iterations).collect::<Vec<_>>());
-        assert_eq!(seen[0].2, r.starts[k]);
+        assert_eq!(seen[0].2, r.starts()[k]);
         let last = seen[seen.len() - 1];
         assert_eq!((&last.2, last.3), (&l.x, l.f));
     }
@@ -400,7 +401,7 @@ fn a_failed_local_run_is_skipped_or_aborts() {
     let plain = hybrid(&ConstrainedCamel, &b, &multistart()).unwrap();
     let plain_locals = completed(&plain);
     // The second start lies in the region without a gradient (x1 > 1.5), the others do not.
-    assert!(plain.starts[1][0] > 1.5 && plain.starts[0][0] < 1.5 && plain.starts[2][0] < 1.5);
+    assert!(plain.starts()[1][0] > 1.5 && plain.starts()[0][0] < 1.5 && plain.starts()[2][0] < 1.5);
 
     // Default (Abort): the error of the failed run.
     assert_eq!(multistart().local_failure, LocalFailure::Abort);
@@ -427,7 +428,7 @@ fn a_failed_local_run_is_skipped_or_aborts() {
     assert!(e.contains("gradient") && e.contains("> 1.5"), "{e}");
     // It evaluated f and g at its start, then failed at the gradient there.
     assert_eq!(r.runs[1].evaluations(), 1);
-    assert_eq!(r.log[r.runs[1].log.start].x, r.starts[1]);
+    assert_eq!(r.log[r.runs[1].log.start].x, r.starts()[1]);
     for k in [0, 2] {
         let (a, p) = (r.runs[k].result().unwrap(), plain_locals[k]);
         assert_eq!((&a.x, a.f, a.n_evaluations), (&p.x, p.f, p.n_evaluations));
