@@ -125,9 +125,8 @@ impl LocalObserver for LocalProgress<'_> {
         self.run(run).before = n;
     }
     fn observe(&mut self, run: usize, _solver: &str, st: &IterState) -> ControlFlow<()> {
-        let l = 1.0 - st.g.first().copied().unwrap_or(f64::NAN);
-        let n = self.hp.simulations();
-        self.run(run).progress.push((n, st.f, l));
+        let p = progress_point(self.hp, st);
+        self.run(run).progress.push(p);
         ControlFlow::Continue(())
     }
     fn finish(&mut self, run: usize, outcome: Result<&OptimResult, &MmaError>) {
@@ -137,6 +136,13 @@ impl LocalObserver for LocalProgress<'_> {
         r.after = n;
         r.failure = failure;
     }
+}
+
+/// One point of an optimiser's progress (Figure 4.7), the same for both arms: simulations so
+/// far, `P̄` (mW) and `L̄* = 1 − g` at the iterate.
+fn progress_point(hp: &HoverProblem, st: &IterState) -> (usize, f64, f64) {
+    let l = 1.0 - st.g.first().copied().unwrap_or(f64::NAN);
+    (hp.simulations(), st.f, l)
 }
 
 /// An optimiser error with the problem's last simulation failure.
@@ -288,10 +294,9 @@ pub fn run_gcmma(
         hp.to_unit(x0),
     )
     .stopping(gcmma_stopping(s))
-    .observe(|_: &str, st: &optim_mma::IterState| {
-        let l = 1.0 - st.g.first().copied().unwrap_or(f64::NAN);
-        progress.push((hp.simulations(), st.f, l));
-        std::ops::ControlFlow::Continue(())
+    .observe(|_: &str, st: &IterState| {
+        progress.push(progress_point(&hp, st));
+        ControlFlow::Continue(())
     })
     .run()
     .map_err(|e| StudyError::Model(failure_text(&hp, &e)))?;
