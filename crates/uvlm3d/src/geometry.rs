@@ -417,6 +417,19 @@ impl WingGeometry {
         i * (self.ns + 1) + j
     }
 
+    /// Node indices of the corners of ring (or panel) `(i, j)`, `i < nc`, `j < ns`, in the
+    /// order of [`crate::PanelFrame::new`]: `(i, j)`, `(i, j + 1)`, `(i + 1, j + 1)`,
+    /// `(i + 1, j)`.
+    #[inline]
+    pub fn corners(&self, i: usize, j: usize) -> [usize; 4] {
+        [
+            self.node(i, j),
+            self.node(i, j + 1),
+            self.node(i + 1, j + 1),
+            self.node(i + 1, j),
+        ]
+    }
+
     /// Trailing-edge points of the undeformed wing (`ns + 1`, the panel corners at `x/c = 1`).
     /// The solver places the last ring row's trailing segment behind them
     /// ([`crate::TrailingEdgeRow`]).

@@ -524,22 +524,17 @@ impl UnsteadyVlm {
         for c in self.cp.iter_mut() {
             c.clear();
         }
+        let g = &self.geom;
+        // the moved ring corners, or the moved panel corners (`WingGeometry::frame_nodes`)
+        let pts = match g.collocation {
+            crate::Collocation::RingCentroid => &self.nodes,
+            crate::Collocation::PanelThreeQuarter => &self.panel_nodes,
+        };
         for i in 0..nc {
             for j in 0..ns {
                 let k = i * ns + j;
-                let s = self.kin.point(&f, self.geom.control_points[k])?;
-                let g = &self.geom;
-                // the ring's corners, or the panel's (`WingGeometry::frame_nodes`)
-                let pts = match g.collocation {
-                    crate::Collocation::RingCentroid => &self.nodes,
-                    crate::Collocation::PanelThreeQuarter => &self.panel_nodes,
-                };
-                let c = [
-                    pts[g.node(i, j)],
-                    pts[g.node(i, j + 1)],
-                    pts[g.node(i + 1, j + 1)],
-                    pts[g.node(i + 1, j)],
-                ];
+                let s = self.kin.point(&f, g.control_points[k])?;
+                let c = g.corners(i, j).map(|n| pts[n]);
                 self.frames[k] = PanelFrame::new(c, s.position, s.velocity);
                 self.cp[0].push(s.position[0]);
                 self.cp[1].push(s.position[1]);

@@ -47,12 +47,7 @@ pub fn steady_vlm(
     let frames: Vec<PanelFrame> = (0..nr)
         .map(|k| {
             let (i, j) = (k / ns, k % ns);
-            let c = [
-                frame_nodes[geom.node(i, j)],
-                frame_nodes[geom.node(i, j + 1)],
-                frame_nodes[geom.node(i + 1, j + 1)],
-                frame_nodes[geom.node(i + 1, j)],
-            ];
+            let c = geom.corners(i, j).map(|n| frame_nodes[n]);
             PanelFrame::new(c, rot(geom.control_points[k]), [0.0; 3])
         })
         .collect();

@@ -33,14 +33,8 @@ pub fn write_vtk(sim: &UnsteadyVlm, path: &std::path::Path) -> Result<(), Uvlm3d
     let _ = writeln!(s, "POLYGONS {} {}", nbr + nwr, 5 * (nbr + nwr));
     for i in 0..nc {
         for j in 0..ns {
-            let _ = writeln!(
-                s,
-                "4 {} {} {} {}",
-                g.node(i, j),
-                g.node(i, j + 1),
-                g.node(i + 1, j + 1),
-                g.node(i + 1, j)
-            );
+            let [a, b, c, d] = g.corners(i, j);
+            let _ = writeln!(s, "4 {a} {b} {c} {d}");
         }
     }
     let w = |r: usize, j: usize| nb + r * wc + j;

@@ -269,14 +269,7 @@ fn shared_edge_matrix_equals_ring_by_ring_solve() {
     let nodes: Vec<[f64; 3]> = g.nodes.iter().map(|p| rot(*p)).collect();
     let (nc, ns) = (g.nc, g.ns);
     let core = Core3d::CutOff { eps: 1e-8 };
-    let ring = |i: usize, j: usize| {
-        [
-            nodes[g.node(i, j)],
-            nodes[g.node(i, j + 1)],
-            nodes[g.node(i + 1, j + 1)],
-            nodes[g.node(i + 1, j)],
-        ]
-    };
+    let ring = |i: usize, j: usize| g.corners(i, j).map(|n| nodes[n]);
     let nr = nc * ns;
     let frames: Vec<PanelFrame> = (0..nr)
         .map(|k| PanelFrame::new(ring(k / ns, k % ns), rot(g.control_points[k]), [0.0; 3]))
