@@ -12,18 +12,19 @@
 //! (`within_flap` with the flapping-only power). Nothing here feeds a default: the scan is
 //! evidence for docs/chapter5-uvlm3d.md.
 
-use uvlm3d::{Camber, Coefficients, Collocation, FlappingCase, WakeModel, cycle_mean};
+use uvlm3d::{
+    Camber, Coefficients, Collocation, FlappingCase, TABLE_5_2_NACA00XX, TABLE_5_2_NACA83XX,
+    WakeModel, cycle_mean,
+};
 
-/// Table 5.2: (C̄_L, C̄_T, C̄_P, η) and the η tolerance of issue 6.
-const TABLE_83: [f64; 5] = [0.695, 0.033, 0.171, 0.191, 0.01];
-const TABLE_00: [f64; 5] = [0.29, 0.0631, 0.131, 0.479, 0.015];
-
-fn within(c: &Coefficients, cp: f64, t: &[f64; 5]) -> bool {
+/// Every Table 5.2 tolerance of issue 6 met by `c` with power `cp`: C̄_L and C̄_P within 3 %,
+/// C̄_T within 5 %, η within `eta_tol` (absolute) of `t` = `[C̄_L, C̄_T, C̄_P, η]`.
+fn within(c: &Coefficients, cp: f64, t: &[f64; 4], eta_tol: f64) -> bool {
     let rel = |v: f64, r: f64| ((v - r) / r).abs();
     rel(c.cl, t[0]) <= 0.03
         && rel(c.ct, t[1]) <= 0.05
         && rel(cp, t[2]) <= 0.03
-        && (c.ct / cp - t[3]).abs() <= t[4]
+        && (c.ct / cp - t[3]).abs() <= eta_tol
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -41,9 +42,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "wing,collocation,alpha_deg,nc,ns,steps,wake,window,method,cl,ct,cp_flapping,cp_flight,eta_flapping,eta_flight,within,within_flap\n",
     );
     let mut hits = 0;
-    for (wing, camber, table) in [
-        ("83XX", Camber::naca4(8, 3)?, TABLE_83),
-        ("00XX", Camber::Flat, TABLE_00),
+    for (wing, camber, table, eta_tol) in [
+        ("83XX", Camber::naca4(8, 3)?, TABLE_5_2_NACA83XX, 0.01),
+        ("00XX", Camber::Flat, TABLE_5_2_NACA00XX, 0.015),
     ] {
         for (col_name, collocation) in [
             ("ring", Collocation::RingCentroid),
@@ -80,8 +81,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                             ] {
                                 let (m, _) = cycle_mean(&series, t0, t_end + 0.5 * dt)
                                     .ok_or("empty averaging window")?;
-                                let ok = within(&m, m.cp_flight, &table);
-                                let ok_flap = within(&m, m.cp, &table);
+                                let ok = within(&m, m.cp_flight, &table, eta_tol);
+                                let ok_flap = within(&m, m.cp, &table, eta_tol);
                                 hits += usize::from(ok || ok_flap);
                                 csv.push_str(&format!(
                                 "{wing},{col_name},{alpha},{nc},{ns},{steps},{wake:?},{window},{method},{:.5},{:.5},{:.5},{:.5},{:.4},{:.4},{ok},{ok_flap}\n",

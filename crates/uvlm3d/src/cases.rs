@@ -64,6 +64,13 @@ pub struct FlappingCase {
     pub collocation: Collocation,
 }
 
+/// Table 5.2 of the dissertation, NACA 83XX wing on the [`FlappingCase::table_5_1`] kinematics:
+/// cycle means `[C̄_L, C̄_T, C̄_P, η]` (reference values for validation; the definitions behind
+/// them are not stated, docs/chapter5-uvlm3d.md).
+pub const TABLE_5_2_NACA83XX: [f64; 4] = [0.695, 0.033, 0.171, 0.191];
+/// Table 5.2, NACA 00XX (flat plate): `[C̄_L, C̄_T, C̄_P, η]` as [`TABLE_5_2_NACA83XX`].
+pub const TABLE_5_2_NACA00XX: [f64; 4] = [0.29, 0.0631, 0.131, 0.479];
+
 impl FlappingCase {
     /// Table 5.1 baseline: AR 6, 6 × 20 panels per half, 45° flapping, k = 0.1, 40 steps per
     /// cycle, 3 cycles, flat plate at α = 5° (NOTES.md), free wake.

@@ -60,7 +60,7 @@ pub mod steady;
 mod velocity;
 pub mod vtk;
 
-pub use cases::{CaseResult, FlappingCase};
+pub use cases::{CaseResult, FlappingCase, TABLE_5_2_NACA00XX, TABLE_5_2_NACA83XX};
 pub use error::Uvlm3dError;
 pub use geometry::{
     Camber, Collocation, LatticeSpec, Planform, Section, Spacing, Symmetry, WingGeometry,

@@ -18,7 +18,7 @@
 use serde::{Deserialize, Serialize};
 use uvlm3d::{
     Camber, CaseResult, Collocation, FlappingCase, LatticeSpec, Planform, Spacing, Symmetry,
-    WakeModel, WingGeometry, steady_vlm,
+    TABLE_5_2_NACA00XX, TABLE_5_2_NACA83XX, WakeModel, WingGeometry, steady_vlm,
 };
 
 use crate::prelude::*;
@@ -204,8 +204,7 @@ impl Study for Ch5ValidationStudy {
 
         // --- Table 5.2 baseline: both cambers, both root angles, both load methods
         let mut table = Vec::new();
-        let refs83 = [0.695, 0.033, 0.171, 0.191];
-        let refs00 = [0.29, 0.0631, 0.131, 0.479];
+        let (refs83, refs00) = (TABLE_5_2_NACA83XX, TABLE_5_2_NACA00XX);
         let mut keyed = Vec::new();
         for (name, camber, refs) in [
             (
