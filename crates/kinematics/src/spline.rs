@@ -86,16 +86,8 @@ impl PeriodicSpline {
 
     /// `[q(t), q̇(t), q̈(t)]`, for any real `t` (wrapped into one period).
     pub fn eval(&self, t: f64) -> [f64; 3] {
-        let m = self.q.len();
-        let tau = t.rem_euclid(self.period);
-        let mut i = (tau / self.h).floor() as usize;
-        if i >= m {
-            i = m - 1;
-        }
-        let j = (i + 1) % m;
+        let (i, j, a, b) = self.interval(t);
         let h = self.h;
-        let a = (i as f64 + 1.0) * h - tau; // distance to right knot
-        let b = tau - i as f64 * h; // distance to left knot
         let (mi, mj) = (self.m2[i], self.m2[j]);
         let (qi, qj) = (self.q[i], self.q[j]);
         let q = mi * a * a * a / (6.0 * h)
@@ -106,6 +98,49 @@ impl PeriodicSpline {
             + (qj / h - mj * h / 6.0);
         let ddq = mi * a / h + mj * b / h;
         [q, dq, ddq]
+    }
+
+    /// `[∂q(t)/∂q_l, ∂q̇(t)/∂q_l]` for every breakpoint value `q_l` (the spline is linear in
+    /// them), appended to `out`.
+    ///
+    /// The knot curvatures are `M = S q` with `S` the inverse of the cyclic matrix times the
+    /// periodic second difference; both are circulant, so `S_il = s_{(i−l) mod m}` with `s`
+    /// the curvatures of the spline through the unit breakpoint vector `e_0`.
+    pub fn value_derivatives(&self, t: f64, out: &mut Vec<[f64; 2]>) {
+        let m = self.q.len();
+        let h = self.h;
+        let mut r = vec![0.0; m];
+        r[0] = -12.0 / (h * h);
+        r[1] += 6.0 / (h * h);
+        r[m - 1] += 6.0 / (h * h);
+        let s = solve_cyclic(m, &r);
+        let (i, j, a, b) = self.interval(t);
+        for l in 0..m {
+            let (sil, sjl) = (s[(i + m - l) % m], s[(j + m - l) % m]);
+            let (di, dj) = (f64::from(u8::from(i == l)), f64::from(u8::from(j == l)));
+            let dq = sil * (a * a * a / (6.0 * h) - h * a / 6.0)
+                + sjl * (b * b * b / (6.0 * h) - h * b / 6.0)
+                + di * a / h
+                + dj * b / h;
+            let ddq = sil * (h / 6.0 - a * a / (2.0 * h)) + sjl * (b * b / (2.0 * h) - h / 6.0)
+                - di / h
+                + dj / h;
+            out.push([dq, ddq]);
+        }
+    }
+
+    /// Interval of `t`: left knot `i`, right knot `j`, distances `a` to the right knot and `b`
+    /// to the left one.
+    fn interval(&self, t: f64) -> (usize, usize, f64, f64) {
+        let m = self.q.len();
+        let tau = t.rem_euclid(self.period);
+        let mut i = (tau / self.h).floor() as usize;
+        if i >= m {
+            i = m - 1;
+        }
+        let a = (i as f64 + 1.0) * self.h - tau;
+        let b = tau - i as f64 * self.h;
+        (i, (i + 1) % m, a, b)
     }
 }
 
@@ -141,6 +176,21 @@ fn solve_cyclic(m: usize, r: &[f64]) -> Vec<f64> {
     let vz = z[0] + z[m - 1] / gamma;
     let f = vy / (1.0 + vz);
     y.iter().zip(&z).map(|(a, b)| a - f * b).collect()
+}
+
+/// A parameter of a [`TimeLaw`] (see [`TimeLaw::parameters`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum LawParameter {
+    /// The value of a [`TimeLaw::Constant`].
+    Value,
+    /// The mean `M` of a [`TimeLaw::Trig`].
+    Mean,
+    /// The amplitude `A` of a [`TimeLaw::Trig`].
+    Amplitude,
+    /// The phase `ψ` (rad) of a [`TimeLaw::Trig`].
+    Phase,
+    /// The breakpoint value `q_i` of a [`TimeLaw::Spline`].
+    Breakpoint(usize),
 }
 
 /// Time law of one wing degree of freedom (flap angle, plunge, modal twist or bending amplitude).
@@ -209,6 +259,43 @@ impl TimeLaw {
                 ]
             }
             TimeLaw::Spline(s) => s.eval(t),
+        }
+    }
+
+    /// The parameters of the law that design sensitivities are taken with respect to (the
+    /// frequency is not one: it sets the period of the whole simulation).
+    pub fn parameters(&self) -> Vec<LawParameter> {
+        match self {
+            TimeLaw::Constant(_) => vec![LawParameter::Value],
+            TimeLaw::Trig { .. } => vec![
+                LawParameter::Mean,
+                LawParameter::Amplitude,
+                LawParameter::Phase,
+            ],
+            TimeLaw::Spline(s) => (0..s.values().len())
+                .map(LawParameter::Breakpoint)
+                .collect(),
+        }
+    }
+
+    /// `[∂q(t)/∂p, ∂q̇(t)/∂p]` for every parameter `p` of [`Self::parameters`], in that order,
+    /// appended to `out` (exact: Eq. 5.26 differentiated by hand, the spline by linearity).
+    pub fn parameter_derivatives(&self, t: f64, out: &mut Vec<[f64; 2]>) {
+        match self {
+            TimeLaw::Constant(_) => out.push([1.0, 0.0]),
+            TimeLaw::Trig {
+                amplitude,
+                frequency,
+                phase,
+                ..
+            } => {
+                let w = TAU * frequency;
+                let (s, c) = (w * t + phase).sin_cos();
+                out.push([1.0, 0.0]);
+                out.push([s, w * c]);
+                out.push([amplitude * c, -amplitude * w * s]);
+            }
+            TimeLaw::Spline(s) => s.value_derivatives(t, out),
         }
     }
 

@@ -16,6 +16,9 @@ use crate::morphing::ModeShape;
 use crate::planar::KinematicsError;
 use crate::spline::TimeLaw;
 
+mod adjoint;
+pub use adjoint::{FrameAdjoint, MotionParameter};
+
 /// Rotation `R_y(θ)` of Section 5.3 and its derivative `dR_y/dθ`.
 pub fn rot_y(theta: f64) -> ([[f64; 3]; 3], [[f64; 3]; 3]) {
     let (s, c) = theta.sin_cos();
@@ -146,6 +149,8 @@ pub struct WingKinematics3d {
 /// Instantaneous scalar state of the laws, evaluated once per time step.
 #[derive(Debug, Clone)]
 pub struct WingFrame3d {
+    /// Flap angle and rate `[φ, φ̇]` (for the adjoint, `adjoint`).
+    phi: [f64; 2],
     t: [[f64; 3]; 3],
     dt: [[f64; 3]; 3],
     plunge: [f64; 2],
@@ -259,6 +264,7 @@ impl WingKinematics3d {
         };
         let p = self.plunge.eval(t);
         WingFrame3d {
+            phi: [phi[0], phi[1]],
             t: tm,
             dt,
             plunge: [p[0], p[1]],
