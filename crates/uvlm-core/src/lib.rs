@@ -44,6 +44,7 @@ mod batch3d;
 mod core2d;
 mod core3d;
 mod error;
+mod tangent3d;
 mod wake;
 
 pub use batch2d::{
@@ -55,6 +56,7 @@ pub use batch3d::{
 pub use core2d::{Core2d, point_vortex_velocity, point_vortex_vorticity};
 pub use core3d::{Core3d, ring_velocity, segment_velocity};
 pub use error::CoreError;
+pub use tangent3d::{SegmentAdjoint, SegmentTangent};
 pub use wake::{Wake2d, WakeLattice3d};
 
 /// Number of targets processed together in the batched kernels (fits L1 with room to spare).
