@@ -59,6 +59,7 @@ pub mod geometry;
 pub mod lattice;
 pub mod loads;
 pub mod morphing;
+pub mod sensitivity;
 pub mod sheet;
 pub mod solver;
 pub mod steady;

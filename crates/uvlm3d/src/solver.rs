@@ -129,6 +129,31 @@ pub struct StepRecord {
     pub kutta_joukowski: Coefficients,
 }
 
+/// Kinematics, edges, shedding line and the shed edge of every bound edge of a run.
+pub(crate) type RunStructure<'a> = (
+    &'a WingKinematics3d,
+    &'a [Edge],
+    &'a SheddingLine,
+    &'a [Option<(usize, f64)>],
+);
+
+/// The state of one step kept for the adjoint sweep: ring nodes (with the moved trailing
+/// row) and their velocities, panel frames, circulations, the wake, wing-segment and midpoint
+/// velocities, and the wake node positions after the step's shedding.
+#[derive(Debug, Clone)]
+pub(crate) struct StepSnapshot {
+    pub nodes: Vec<[f64; 3]>,
+    pub node_vel: Vec<[f64; 3]>,
+    pub frames: Vec<PanelFrame>,
+    pub gamma: Vec<f64>,
+    pub vw: [Vec<f64>; 3],
+    pub vc: [Vec<f64>; 3],
+    pub vmid: [Vec<f64>; 3],
+    pub wake_x: Vec<f64>,
+    pub wake_y: Vec<f64>,
+    pub wake_z: Vec<f64>,
+}
+
 /// Time-marching solver state. Build with [`UnsteadyVlm::new`], advance with
 /// [`UnsteadyVlm::step`] or [`UnsteadyVlm::run`].
 pub struct UnsteadyVlm {
@@ -200,13 +225,48 @@ fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
+/// Row-major influence matrix (Eq. 5.7's `A`) of the bound `edges` at node positions `nodes`
+/// on the control points and normals of `frames`, with the root image when `image`
+/// (`edge_k` is scratch for the edges' core constants).
+pub(crate) fn assemble_influence(
+    core: Core3d,
+    edges: &[Edge],
+    nodes: &[[f64; 3]],
+    frames: &[PanelFrame],
+    image: bool,
+    edge_k: &mut Vec<(f64, f64)>,
+    a_rm: &mut [f64],
+) {
+    let nr = frames.len();
+    edge_consts(core, edges, nodes, edge_k);
+    let consts = &*edge_k;
+    // Each shared edge is evaluated once per control point (node distances once per node);
+    // its normal wash is then added to the two rings it separates.
+    a_rm.par_chunks_mut(nr)
+        .enumerate()
+        .for_each_init(Vec::new, |rel, (i, row)| {
+            row.fill(0.0);
+            influence_row(
+                core,
+                consts,
+                edges,
+                nodes,
+                frames[i].cp,
+                frames[i].n,
+                image,
+                rel,
+                row,
+            );
+        });
+}
+
 /// The moved state of the undeformed point `x0`, kept on the symmetry plane when `x0` is a
 /// root point (`y = 0`: the imaged half's first column, the full wing's shared middle column).
 /// Flapping about the root x-axis moves root points with z ≠ 0 (camber) off the plane; keeping
 /// them on it means the two halves neither overlap nor leave a gap and the root edge carries no
 /// net vorticity. (A lattice per half whose root edges separate instead, as in PteraSoftware,
 /// puts a spurious root-vortex pair there: docs/chapter5-uvlm3d.md.)
-fn root_on_plane(x0: [f64; 3], mut s: PointState3d) -> PointState3d {
+pub(crate) fn root_on_plane(x0: [f64; 3], mut s: PointState3d) -> PointState3d {
     if x0[1] == 0.0 {
         s.position[1] = 0.0;
         s.velocity[1] = 0.0;
@@ -336,6 +396,28 @@ impl UnsteadyVlm {
     /// Segment–point interactions evaluated so far (images counted).
     pub fn interactions(&self) -> u64 {
         self.interactions
+    }
+
+    /// The state of the last step that the adjoint sweep reads ([`crate::sensitivity`]).
+    pub(crate) fn snapshot(&self) -> StepSnapshot {
+        StepSnapshot {
+            nodes: self.nodes.clone(),
+            node_vel: self.node_vel.clone(),
+            frames: self.frames.clone(),
+            gamma: self.gamma.clone(),
+            vw: self.vw.clone(),
+            vc: self.vc.clone(),
+            vmid: self.vmid.clone(),
+            wake_x: self.wake.x.clone(),
+            wake_y: self.wake.y.clone(),
+            wake_z: self.wake.z.clone(),
+        }
+    }
+
+    /// The fixed parts of the run: kinematics, edges, shedding line and the shed edge of every
+    /// bound edge.
+    pub(crate) fn structure(&self) -> RunStructure<'_> {
+        (&self.kin, &self.edges, &self.shed, &self.shed_edge)
     }
 
     fn image(&self) -> bool {
@@ -575,29 +657,15 @@ impl UnsteadyVlm {
 
     fn assemble_and_factor(&mut self, step: usize) -> Result<(), Uvlm3dError> {
         let nr = self.geom.rings();
-        let image = self.image();
-        let core = self.cfg.bound_core;
-        edge_consts(core, &self.edges, &self.nodes, &mut self.edge_k);
-        let (edges, nodes, frames, consts) = (&self.edges, &self.nodes, &self.frames, &self.edge_k);
-        // Each shared edge is evaluated once per control point (node distances once per node);
-        // its normal wash is then added to the two rings it separates.
-        self.a_rm
-            .par_chunks_mut(nr)
-            .enumerate()
-            .for_each_init(Vec::new, |rel, (i, row)| {
-                row.fill(0.0);
-                influence_row(
-                    core,
-                    consts,
-                    edges,
-                    nodes,
-                    frames[i].cp,
-                    frames[i].n,
-                    image,
-                    rel,
-                    row,
-                );
-            });
+        assemble_influence(
+            self.cfg.bound_core,
+            &self.edges,
+            &self.nodes,
+            &self.frames,
+            self.image(),
+            &mut self.edge_k,
+            &mut self.a_rm,
+        );
         let ne = self.edges.len();
         self.count_interactions(nr, ne);
         let a = MatRef::from_row_major_slice(&self.a_rm, nr, nr);
