@@ -7,7 +7,8 @@
 //! denominator in `c² = |c|²` and `|r₀|² = |r₁ − r₂|²` (the conventions of
 //! [`segment_velocity`](crate::segment_velocity)): `c²` for the singular and cut-off cores,
 //! `max(c², r_c²|r₀|²)` (Rankine), `c² + r_c²|r₀|²` (Scully), `√(c⁴ + r_c⁴|r₀|⁴)` (Vatistas
-//! `n = 2`). Where a core cuts the interaction off, `V ≡ 0` and so is every derivative.
+//! `n = 2`). Where a core cuts the interaction off, `V ≡ 0` and so is every derivative, except
+//! on a segment's line beyond its ends for the singular and cut-off laws (see `new`).
 
 use crate::Core3d;
 use crate::INV_4PI;
@@ -63,13 +64,39 @@ impl SegmentTangent {
         let r02 = dot(r0, r0);
         let (n1, n2) = (dot(r1, r1), dot(r2, r2));
         let tiny = REL_TINY2 * r02;
-        // (D, ∂D/∂c², ∂D/∂|r₀|², whether the interaction counts)
-        let (d, d_c2, d_r02, ok) = match core {
-            Core3d::Singular => (c2, 1.0, 0.0, c2 > tiny * r02 && n1 > tiny && n2 > tiny),
-            Core3d::CutOff { eps } => {
-                let e2 = eps * eps;
-                (c2, 1.0, 0.0, c2 > e2 * r02 && n1 > e2 && n2 > e2)
+        let (s1, s2) = (n1.sqrt(), n2.sqrt());
+        let p12 = s1 * s2;
+        let e = dot(r1, r2);
+        // The singular and cut-off laws (D = c² = (|r₁||r₂| − e)(|r₁||r₂| + e)) are evaluated
+        // in the cancelled form φ = (|r₁| + |r₂|)/(4π |r₁||r₂| (|r₁||r₂| + e)): finite on the
+        // segment's line beyond its ends, where V = 0 but ∂V/∂P is not. The kernel's cut-off
+        // zeroes V there within a cylinder of radius ε around the line, a jump of O(ε|∂V/∂P|);
+        // the derivative returned is that of the law outside it, which a difference with any
+        // step ≫ ε measures. Near the segment itself (projection inside, e < 0) and near its
+        // end points the interaction is cut off as in the kernel.
+        let line = |cut2: f64, end2: f64| {
+            let near_body = c2 <= cut2 && e < 0.0;
+            if near_body || n1 <= end2 || n2 <= end2 {
+                return Self::default();
             }
+            let q = p12 * (p12 + e);
+            let phi = INV_4PI * (s1 + s2) / q;
+            let phi_s1 = INV_4PI / q - phi * s2 * (2.0 * p12 + e) / q;
+            let phi_s2 = INV_4PI / q - phi * s1 * (2.0 * p12 + e) / q;
+            let phi_e = -phi * p12 / q;
+            Self {
+                r1,
+                r2,
+                c,
+                phi,
+                dphi1: std::array::from_fn(|i| phi_s1 * r1[i] / s1 + phi_e * r2[i]),
+                dphi2: std::array::from_fn(|i| phi_s2 * r2[i] / s2 + phi_e * r1[i]),
+            }
+        };
+        // (D, ∂D/∂c², ∂D/∂|r₀|², whether the interaction counts) of the cored laws
+        let (d, d_c2, d_r02, ok) = match core {
+            Core3d::Singular => return line(tiny * r02, tiny),
+            Core3d::CutOff { eps } => return line(eps * eps * r02, eps * eps),
             Core3d::Rankine { rc } => {
                 let k = rc * rc * r02;
                 let ok = n1 > tiny && n2 > tiny;
@@ -89,9 +116,6 @@ impl SegmentTangent {
         if !ok {
             return Self::default();
         }
-        let (s1, s2) = (n1.sqrt(), n2.sqrt());
-        let p12 = s1 * s2;
-        let e = dot(r1, r2);
         let pd = p12 * d;
         let phi = INV_4PI * (s1 + s2) * (p12 - e) / pd;
         let phi_s1 = INV_4PI * ((p12 - e) + (s1 + s2) * s2) / pd - phi / s1;

@@ -106,3 +106,39 @@ fn a_target_on_the_segment_line_has_zero_velocity_and_derivatives() {
         );
     }
 }
+
+#[test]
+fn on_the_line_beyond_the_ends_the_derivative_is_the_laws_slope() {
+    // V = 0 on the segment's line beyond its ends, but moving the target off the line changes
+    // V at first order: the cancelled form of the singular and cut-off laws gives that slope
+    // (a difference with step ≫ ε = 1e-10 sees it too). Step 1e-3: the kernel's form
+    // d₁|r₂| − d₂|r₁| cancels to O(δ²) near the line, so a smaller step loses digits; the
+    // central difference of this odd function has truncation O(δ²) ≈ 1e-6 relative.
+    for core in [Core3d::Singular, Core3d::CutOff { eps: 1e-10 }] {
+        let (a, b) = ([0.0, 0.0, 0.0], [1.0, 0.0, 0.0]);
+        for p in [[2.5, 0.0, 0.0], [-0.7, 0.0, 0.0]] {
+            let t = SegmentTangent::new(p, a, b, core);
+            assert_eq!(t.velocity(1.0), [0.0; 3]);
+            for (k, vbar) in [[0.0, 0.0, 1.0], [0.0, 1.0, 0.0]].into_iter().enumerate() {
+                let adj = t.vjp(1.0, vbar);
+                let h = 1e-3;
+                let j = |d: f64| {
+                    let mut q = p;
+                    q[1 + k] += d; // move along y for the z wash, along z for the y wash
+                    let v = segment_velocity(q, a, b, 1.0, core);
+                    v[0] * vbar[0] + v[1] * vbar[1] + v[2] * vbar[2]
+                };
+                let fd = (j(h) - j(-h)) / (2.0 * h);
+                let ad = adj.p[1 + k];
+                assert!(
+                    fd.abs() > 1e-3,
+                    "{core:?} {p:?}: the slope is not zero ({fd})"
+                );
+                assert!(
+                    (ad - fd).abs() <= 1e-5 * fd.abs(),
+                    "{core:?} {p:?}: {ad} vs {fd}"
+                );
+            }
+        }
+    }
+}

@@ -134,8 +134,33 @@ impl FlappingCase {
     ) -> Result<UnsteadyVlm, Uvlm3dError> {
         self.validate()?;
         let geom = self.geometry()?;
-        let kin = self.kinematics(twist, bending)?;
+        let kin = self.kinematics(twist, bending, false)?;
         UnsteadyVlm::new(geom, kin, self.config())
+    }
+
+    /// The geometry, kinematics (every mode kept, also identically zero ones, so that their
+    /// parameters have derivatives) and configuration of the case with `twist` and
+    /// `bending` modes, for the adjoint (`crate::sensitivity`). A zero mode changes no bit of
+    /// the simulation (`R_y(0)` is the identity, a zero bending slope gives a zero
+    /// length correction).
+    pub(crate) fn parts_with_all_modes(
+        &self,
+        twist: &[(ModeShape, TimeLaw)],
+        bending: &[(ModeShape, TimeLaw)],
+    ) -> Result<(WingGeometry, WingKinematics3d, SimulationConfig), Uvlm3dError> {
+        self.validate()?;
+        Ok((
+            self.geometry()?,
+            self.kinematics(twist, bending, true)?,
+            self.config(),
+        ))
+    }
+
+    /// The averaging window of the means: the last cycle of the run, `[t_N − T, t_N)`.
+    pub(crate) fn mean_window(&self) -> (f64, f64) {
+        let dt = self.config().dt;
+        let n = self.steps_per_cycle * self.cycles;
+        ((n - self.steps_per_cycle) as f64 * dt, n as f64 * dt)
     }
 
     fn validate(&self) -> Result<(), Uvlm3dError> {
@@ -173,6 +198,7 @@ impl FlappingCase {
         &self,
         twist: &[(ModeShape, TimeLaw)],
         bending: &[(ModeShape, TimeLaw)],
+        keep_zero: bool,
     ) -> Result<WingKinematics3d, Uvlm3dError> {
         let f = self.frequency();
         let flap = TimeLaw::trig(0.0, self.flap_deg.to_radians(), f, 0.0)?;
@@ -191,10 +217,10 @@ impl FlappingCase {
                 )?,
             );
         }
-        for (shape, law) in twist.iter().filter(|(_, l)| !l.is_zero()) {
+        for (shape, law) in twist.iter().filter(|(_, l)| keep_zero || !l.is_zero()) {
             kin = kin.with_twist(*shape, law.clone());
         }
-        for (shape, law) in bending.iter().filter(|(_, l)| !l.is_zero()) {
+        for (shape, law) in bending.iter().filter(|(_, l)| keep_zero || !l.is_zero()) {
             kin = kin.with_bending(*shape, law.clone());
         }
         Ok(kin)
@@ -258,8 +284,24 @@ impl FlappingCase {
 
     /// Cycle means of the last cycle of a finished run.
     fn summarise(&self, sim: &UnsteadyVlm, seconds: f64) -> Result<CaseResult, Uvlm3dError> {
-        let history = sim.history().to_vec();
-        let dt = sim.config().dt;
+        self.summarise_history(
+            sim.history().to_vec(),
+            sim.config().dt,
+            seconds,
+            sim.interactions(),
+            sim.wake().rings(),
+        )
+    }
+
+    /// The case result of a load history (last-cycle means of both methods).
+    pub(crate) fn summarise_history(
+        &self,
+        history: Vec<StepRecord>,
+        dt: f64,
+        seconds: f64,
+        interactions: u64,
+        wake_rings: usize,
+    ) -> Result<CaseResult, Uvlm3dError> {
         let n = history.len();
         let t_start = (n - self.steps_per_cycle) as f64 * dt;
         let t_end = n as f64 * dt;
@@ -278,8 +320,8 @@ impl FlappingCase {
             kutta_joukowski: kj_mean,
             kutta_joukowski_eta: kj_eta,
             seconds,
-            interactions: sim.interactions(),
-            wake_rings: sim.wake().rings(),
+            interactions,
+            wake_rings,
             history,
         })
     }

@@ -115,6 +115,7 @@
 //! ```
 
 mod error;
+mod gradients;
 pub mod limits;
 mod parametrisation;
 
@@ -128,6 +129,7 @@ use crate::loads::{Coefficients, LoadMethod};
 use crate::solver::StepRecord;
 
 pub use error::MorphingError;
+pub use gradients::{DerivativeSource, DesignGradients};
 pub use limits::{MAX_BENDING_SLOPE, MAX_TWIST_DEG, SPLINE_OVERSHOOT};
 pub use parametrisation::{
     Mode, ModeLaws, Modes, MorphingParametrisation, TimeLawFamily, Variable, VariableKind,
@@ -286,6 +288,10 @@ impl MorphingRun {
 ///
 /// [`Problem::evaluate`] validates the design, runs one simulation and returns
 /// `{objective: −η, constraints: [C̄_L, C̄_T]}`; it is a pure function of the design.
+/// With [`DerivativeSource::Adjoint`] (the default) the problem also gives the exact
+/// derivatives of all three responses from one simulation and one adjoint sweep
+/// ([`Problem::evaluate_with_derivatives`], [`MorphingProblem::simulate_with_gradients`]);
+/// with [`DerivativeSource::FiniteDifferences`] the optimisation core differences it.
 #[derive(Debug)]
 pub struct MorphingProblem {
     case: FlappingCase,
@@ -294,6 +300,7 @@ pub struct MorphingProblem {
     variables: Vec<Variable>,
     baseline: CycleMeans,
     simulations: AtomicUsize,
+    derivatives: DerivativeSource,
 }
 
 impl MorphingProblem {
@@ -375,7 +382,19 @@ impl MorphingProblem {
             variables,
             baseline,
             simulations: AtomicUsize::new(0),
+            derivatives: DerivativeSource::Adjoint,
         }
+    }
+
+    /// The problem with its derivatives from `source` (default [`DerivativeSource::Adjoint`]).
+    pub fn with_derivatives(mut self, source: DerivativeSource) -> Self {
+        self.derivatives = source;
+        self
+    }
+
+    /// Where the derivatives come from.
+    pub fn derivative_source(&self) -> DerivativeSource {
+        self.derivatives
     }
 
     /// The baseline means `(C̄_L,bl, C̄_T,bl, C̄_P,bl, η_bl)`: the case without morphing.
@@ -470,8 +489,13 @@ impl Problem for MorphingProblem {
     /// and the baseline, in Rust's exact float formatting: a checkpoint log of another model is
     /// refused on restart.
     fn fingerprint(&self) -> String {
+        let derivatives = match self.derivatives {
+            // (finite differences leave the fingerprint of the problem without derivatives)
+            DerivativeSource::FiniteDifferences => "",
+            DerivativeSource::Adjoint => "; adjoint derivatives",
+        };
         format!(
-            "uvlm3d morphing: {:?}; {:?}; {:?}; baseline {:?}",
+            "uvlm3d morphing: {:?}; {:?}; {:?}; baseline {:?}{derivatives}",
             self.case, self.parametrisation, self.definition, self.baseline
         )
     }
@@ -483,5 +507,32 @@ impl Problem for MorphingProblem {
             objective: -m.eta,
             constraints: vec![m.cl, m.ct],
         })
+    }
+
+    fn has_derivatives(&self) -> bool {
+        self.derivatives == DerivativeSource::Adjoint
+    }
+
+    /// The responses of [`Problem::evaluate`] (the same bits) and their exact derivatives
+    /// from one simulation and one adjoint sweep.
+    fn evaluate_with_derivatives(
+        &self,
+        x: &[f64],
+    ) -> Result<(Responses, optim_core::Derivatives), EvalError> {
+        let (run, g) = self.simulate_with_gradients(x)?;
+        let n = x.len();
+        let mut constraints = Vec::with_capacity(2 * n);
+        constraints.extend_from_slice(&g.cl);
+        constraints.extend_from_slice(&g.ct);
+        Ok((
+            Responses {
+                objective: -run.means.eta,
+                constraints: vec![run.means.cl, run.means.ct],
+            },
+            optim_core::Derivatives {
+                objective: g.eta.iter().map(|v| -v).collect(),
+                constraints,
+            },
+        ))
     }
 }
