@@ -87,6 +87,10 @@ pub struct WingSettings {
     /// Wake inside the optimisation loop: `"prescribed"` (default, for speed, as the issue
     /// allows) or `"free"`. Optima are always re-simulated with the free wake as well.
     pub optimisation_wake: String,
+    /// Derivatives of GCMMA and SQP: `"finite-differences"` (the core's forward differences
+    /// with `gcmma.fd_step`, `sqp.fd_step`; the committed run design) or `"adjoint"` (exact,
+    /// one simulation and one adjoint sweep per gradient, `uvlm3d::sensitivity`).
+    pub derivatives: String,
 }
 
 impl Default for WingSettings {
@@ -104,6 +108,7 @@ impl Default for WingSettings {
             load_method: "kj".into(),
             power: "flight".into(),
             optimisation_wake: "prescribed".into(),
+            derivatives: "finite-differences".into(),
         }
     }
 }
@@ -124,6 +129,11 @@ impl WingSettings {
             "wing.optimisation_wake",
             &self.optimisation_wake,
             &["prescribed", "free"],
+        )?;
+        one_of(
+            "wing.derivatives",
+            &self.derivatives,
+            &["finite-differences", "adjoint"],
         )
     }
 }

@@ -1,7 +1,9 @@
 //! The study: baselines, every case with DIRECT and GCMMA, free-wake re-simulation of the
 //! optima, robustness, then the summary, tables and figures.
 
-use uvlm3d::morphing::{CycleMeans, InputPower, MeansDefinition, MorphingProblem, MorphingRun};
+use uvlm3d::morphing::{
+    CycleMeans, DerivativeSource, InputPower, MeansDefinition, MorphingProblem, MorphingRun,
+};
 use uvlm3d::{Camber, FlappingCase, LoadMethod, TABLE_5_2_NACA00XX, TABLE_5_2_NACA83XX, WakeModel};
 
 use super::config::{CaseSpec, MorphingOptConfig};
@@ -177,6 +179,15 @@ impl CaseOutcome {
     }
 }
 
+/// How GCMMA and SQP get their derivatives (`wing.derivatives`).
+fn derivative_source(cfg: &MorphingOptConfig) -> DerivativeSource {
+    if cfg.wing.derivatives == "adjoint" {
+        DerivativeSource::Adjoint
+    } else {
+        DerivativeSource::FiniteDifferences
+    }
+}
+
 fn run_case(
     cfg: &MorphingOptConfig,
     spec: CaseSpec,
@@ -191,7 +202,8 @@ fn run_case(
         def,
         bl.opt,
     )
-    .map_err(StudyError::model)?;
+    .map_err(StudyError::model)?
+    .with_derivatives(derivative_source(cfg));
     let free = bl
         .free
         .map(|b| {
@@ -687,6 +699,15 @@ impl Study for MorphingOptStudy {
             .then(|| baseline(cfg, false))
             .transpose()?;
         record_baselines(ctx, b83.as_ref(), b00.as_ref())?;
+        ctx.note(match derivative_source(cfg) {
+            DerivativeSource::Adjoint => {
+                "GCMMA and SQP derivatives: exact, by the UVLM adjoint (wing.derivatives = \"adjoint\")".to_string()
+            }
+            DerivativeSource::FiniteDifferences => format!(
+                "GCMMA and SQP derivatives: forward differences, steps {} (GCMMA) and {} (SQP) in the unit box (wing.derivatives = \"finite-differences\")",
+                cfg.gcmma.fd_step, cfg.sqp.fd_step
+            ),
+        });
         let mut cases = Vec::new();
         for spec in specs {
             let bl = if spec.cambered { &b83 } else { &b00 };
