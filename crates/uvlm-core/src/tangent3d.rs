@@ -52,6 +52,222 @@ pub struct SegmentAdjoint {
     pub gamma: f64,
 }
 
+/// Coefficients of the linearised segment law at one target, from the interaction's
+/// invariants ([`linearise`]): `φ` and
+/// `∂φ/∂r₁ = a₁ r₁ + b r₂ + k_c (r₂ × c) + k_0 r₀`,
+/// `∂φ/∂r₂ = a₂ r₂ + b r₁ + k_c (c × r₁) − k_0 r₀` (`r₀ = r₁ − r₂`), all zero where the core
+/// cuts the interaction off.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Linearisation {
+    /// `φ`.
+    pub phi: f64,
+    /// `a₁`, `a₂`, `b`, `k_c`, `k_0`.
+    pub a1: f64,
+    /// See [`Linearisation`].
+    pub a2: f64,
+    /// See [`Linearisation`].
+    pub b: f64,
+    /// See [`Linearisation`].
+    pub kc: f64,
+    /// See [`Linearisation`].
+    pub k0: f64,
+}
+
+/// The linearised law of one interaction with `core`, from `c² = |r₁ × r₂|²`, `e = r₁·r₂`,
+/// `|r₁|`, `|r₂|` and `|r₀|²` (the quantities a node-based kernel shares between segments);
+/// [`LinearLaw`] for each core, monomorphised by [`LawKind`] in blocked kernels.
+///
+/// The singular and cut-off laws (`D = c² = (|r₁||r₂| − e)(|r₁||r₂| + e)`) are evaluated in
+/// the cancelled form `φ = (|r₁| + |r₂|)/(4π |r₁||r₂| (|r₁||r₂| + e))`: finite on the
+/// segment's line beyond its ends, where `V = 0` but `∂V/∂P` is not. The kernel's cut-off
+/// zeroes `V` there within a cylinder of radius `ε` around the line, a jump of `O(ε|∂V/∂P|)`;
+/// the derivative returned is that of the law outside it, which a difference with any step
+/// `≫ ε` measures. Near the segment itself (projection inside, `e < 0`) and near its end
+/// points the interaction is cut off as in the kernel.
+#[inline(always)]
+pub fn linearise(core: Core3d, c2: f64, e: f64, s1: f64, s2: f64, r02: f64) -> Linearisation {
+    match LawKind::of(core) {
+        LawKind::Singular(l) => l.lin(c2, e, s1, s2, r02),
+        LawKind::CutOff(l) => l.lin(c2, e, s1, s2, r02),
+        LawKind::Rankine(l) => l.lin(c2, e, s1, s2, r02),
+        LawKind::Scully(l) => l.lin(c2, e, s1, s2, r02),
+        LawKind::Vatistas2(l) => l.lin(c2, e, s1, s2, r02),
+    }
+}
+
+/// A core's linearised law, branch-free (selects instead of early returns) so that a loop
+/// over targets vectorises.
+pub trait LinearLaw: Copy + Send + Sync {
+    /// See [`linearise`].
+    fn lin(&self, c2: f64, e: f64, s1: f64, s2: f64, r02: f64) -> Linearisation;
+}
+
+/// The law of each [`Core3d`], for monomorphised kernels.
+#[derive(Debug, Clone, Copy)]
+pub enum LawKind {
+    /// [`Core3d::Singular`].
+    Singular(SingularLaw),
+    /// [`Core3d::CutOff`].
+    CutOff(CutOffLaw),
+    /// [`Core3d::Rankine`].
+    Rankine(RankineLaw),
+    /// [`Core3d::Scully`].
+    Scully(ScullyLaw),
+    /// [`Core3d::Vatistas2`].
+    Vatistas2(Vatistas2Law),
+}
+
+impl LawKind {
+    /// The law of `core`.
+    pub fn of(core: Core3d) -> Self {
+        match core {
+            Core3d::Singular => LawKind::Singular(SingularLaw),
+            Core3d::CutOff { eps } => LawKind::CutOff(CutOffLaw { eps2: eps * eps }),
+            Core3d::Rankine { rc } => LawKind::Rankine(RankineLaw { rc2: rc * rc }),
+            Core3d::Scully { rc } => LawKind::Scully(ScullyLaw { rc2: rc * rc }),
+            Core3d::Vatistas2 { rc } => LawKind::Vatistas2(Vatistas2Law { rc2: rc * rc }),
+        }
+    }
+}
+
+/// [`Core3d::Singular`]'s law.
+#[derive(Debug, Clone, Copy)]
+pub struct SingularLaw;
+/// [`Core3d::CutOff`]'s law (`ε²`).
+#[derive(Debug, Clone, Copy)]
+pub struct CutOffLaw {
+    eps2: f64,
+}
+/// [`Core3d::Rankine`]'s law (`r_c²`).
+#[derive(Debug, Clone, Copy)]
+pub struct RankineLaw {
+    rc2: f64,
+}
+/// [`Core3d::Scully`]'s law (`r_c²`).
+#[derive(Debug, Clone, Copy)]
+pub struct ScullyLaw {
+    rc2: f64,
+}
+/// [`Core3d::Vatistas2`]'s law (`r_c²`).
+#[derive(Debug, Clone, Copy)]
+pub struct Vatistas2Law {
+    rc2: f64,
+}
+
+#[inline(always)]
+fn select(ok: bool, l: Linearisation) -> Linearisation {
+    let z = |v: f64| if ok { v } else { 0.0 };
+    Linearisation {
+        phi: z(l.phi),
+        a1: z(l.a1),
+        a2: z(l.a2),
+        b: z(l.b),
+        kc: z(l.kc),
+        k0: z(l.k0),
+    }
+}
+
+/// The cancelled singular law, cut off near the segment's body (`c² ≤ cut2`, `e < 0`) and
+/// within `end2` (squared) of its end points.
+#[inline(always)]
+fn line_law(c2: f64, e: f64, s1: f64, s2: f64, cut2: f64, end2: f64) -> Linearisation {
+    let p12 = s1 * s2;
+    let inv_q = 1.0 / (p12 * (p12 + e));
+    let (inv_s1, inv_s2) = (1.0 / s1, 1.0 / s2);
+    let phi = INV_4PI * (s1 + s2) * inv_q;
+    let t = (2.0 * p12 + e) * inv_q;
+    let ok = !(c2 <= cut2 && e < 0.0) && s1 * s1 > end2 && s2 * s2 > end2;
+    select(
+        ok,
+        Linearisation {
+            phi,
+            a1: (INV_4PI * inv_q - phi * s2 * t) * inv_s1,
+            a2: (INV_4PI * inv_q - phi * s1 * t) * inv_s2,
+            b: -phi * p12 * inv_q,
+            kc: 0.0,
+            k0: 0.0,
+        },
+    )
+}
+
+/// A cored law with denominator `D` (given as `1/D`) and its partials `∂D/∂c²`, `∂D/∂|r₀|²`, counted where
+/// both end points are farther than `REL_TINY2·|r₀|²` (squared).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn cored_law(
+    e: f64,
+    s1: f64,
+    s2: f64,
+    r02: f64,
+    inv_d: f64,
+    d_c2: f64,
+    d_r02: f64,
+) -> Linearisation {
+    let tiny = REL_TINY2 * r02;
+    let p12 = s1 * s2;
+    let inv_pd = inv_d / p12;
+    let (inv_s1, inv_s2) = (1.0 / s1, 1.0 / s2);
+    let phi = INV_4PI * (s1 + s2) * (p12 - e) * inv_pd;
+    let phi_d = -phi * inv_d;
+    let ok = s1 * s1 > tiny && s2 * s2 > tiny;
+    // ∂c²/∂r₁ = 2 r₂ × c, ∂c²/∂r₂ = 2 c × r₁, ∂|r₀|²/∂r₁ = −∂|r₀|²/∂r₂ = 2 r₀
+    select(
+        ok,
+        Linearisation {
+            phi,
+            a1: (INV_4PI * ((p12 - e) + (s1 + s2) * s2) * inv_pd - phi * inv_s1) * inv_s1,
+            a2: (INV_4PI * ((p12 - e) + (s1 + s2) * s1) * inv_pd - phi * inv_s2) * inv_s2,
+            b: -INV_4PI * (s1 + s2) * inv_pd,
+            kc: 2.0 * phi_d * d_c2,
+            k0: 2.0 * phi_d * d_r02,
+        },
+    )
+}
+
+impl LinearLaw for SingularLaw {
+    #[inline(always)]
+    fn lin(&self, c2: f64, e: f64, s1: f64, s2: f64, r02: f64) -> Linearisation {
+        let tiny = REL_TINY2 * r02;
+        line_law(c2, e, s1, s2, tiny * r02, tiny)
+    }
+}
+
+impl LinearLaw for CutOffLaw {
+    #[inline(always)]
+    fn lin(&self, c2: f64, e: f64, s1: f64, s2: f64, r02: f64) -> Linearisation {
+        line_law(c2, e, s1, s2, self.eps2 * r02, self.eps2)
+    }
+}
+
+impl LinearLaw for RankineLaw {
+    #[inline(always)]
+    fn lin(&self, c2: f64, e: f64, s1: f64, s2: f64, r02: f64) -> Linearisation {
+        let k = self.rc2 * r02;
+        let outside = c2 > k;
+        let d = if outside { c2 } else { k };
+        let (d_c2, d_r02) = if outside { (1.0, 0.0) } else { (0.0, self.rc2) };
+        cored_law(e, s1, s2, r02, 1.0 / d, d_c2, d_r02)
+    }
+}
+
+impl LinearLaw for ScullyLaw {
+    #[inline(always)]
+    fn lin(&self, c2: f64, e: f64, s1: f64, s2: f64, r02: f64) -> Linearisation {
+        let d = c2 + self.rc2 * r02;
+        cored_law(e, s1, s2, r02, 1.0 / d, 1.0, self.rc2)
+    }
+}
+
+impl LinearLaw for Vatistas2Law {
+    #[inline(always)]
+    fn lin(&self, c2: f64, e: f64, s1: f64, s2: f64, r02: f64) -> Linearisation {
+        let k = self.rc2 * r02;
+        let d = (c2 * c2 + k * k).sqrt();
+        let inv_d = 1.0 / d;
+        cored_law(e, s1, s2, r02, inv_d, c2 * inv_d, self.rc2 * k * inv_d)
+    }
+}
+
 impl SegmentTangent {
     /// Linearisation of the segment `a → b` at target `p` with `core`.
     #[inline]
@@ -60,83 +276,29 @@ impl SegmentTangent {
         let r2 = [p[0] - b[0], p[1] - b[1], p[2] - b[2]];
         let r0 = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
         let c = cross(r1, r2);
-        let c2 = dot(c, c);
-        let r02 = dot(r0, r0);
-        let (n1, n2) = (dot(r1, r1), dot(r2, r2));
-        let tiny = REL_TINY2 * r02;
-        let (s1, s2) = (n1.sqrt(), n2.sqrt());
-        let p12 = s1 * s2;
-        let e = dot(r1, r2);
-        // The singular and cut-off laws (D = c² = (|r₁||r₂| − e)(|r₁||r₂| + e)) are evaluated
-        // in the cancelled form φ = (|r₁| + |r₂|)/(4π |r₁||r₂| (|r₁||r₂| + e)): finite on the
-        // segment's line beyond its ends, where V = 0 but ∂V/∂P is not. The kernel's cut-off
-        // zeroes V there within a cylinder of radius ε around the line, a jump of O(ε|∂V/∂P|);
-        // the derivative returned is that of the law outside it, which a difference with any
-        // step ≫ ε measures. Near the segment itself (projection inside, e < 0) and near its
-        // end points the interaction is cut off as in the kernel.
-        let line = |cut2: f64, end2: f64| {
-            let near_body = c2 <= cut2 && e < 0.0;
-            if near_body || n1 <= end2 || n2 <= end2 {
-                return Self::default();
-            }
-            let q = p12 * (p12 + e);
-            let phi = INV_4PI * (s1 + s2) / q;
-            let phi_s1 = INV_4PI / q - phi * s2 * (2.0 * p12 + e) / q;
-            let phi_s2 = INV_4PI / q - phi * s1 * (2.0 * p12 + e) / q;
-            let phi_e = -phi * p12 / q;
-            Self {
-                r1,
-                r2,
-                c,
-                phi,
-                dphi1: std::array::from_fn(|i| phi_s1 * r1[i] / s1 + phi_e * r2[i]),
-                dphi2: std::array::from_fn(|i| phi_s2 * r2[i] / s2 + phi_e * r1[i]),
-            }
-        };
-        // (D, ∂D/∂c², ∂D/∂|r₀|², whether the interaction counts) of the cored laws
-        let (d, d_c2, d_r02, ok) = match core {
-            Core3d::Singular => return line(tiny * r02, tiny),
-            Core3d::CutOff { eps } => return line(eps * eps * r02, eps * eps),
-            Core3d::Rankine { rc } => {
-                let k = rc * rc * r02;
-                let ok = n1 > tiny && n2 > tiny;
-                if c2 > k {
-                    (c2, 1.0, 0.0, ok)
-                } else {
-                    (k, 0.0, rc * rc, ok)
-                }
-            }
-            Core3d::Scully { rc } => (c2 + rc * rc * r02, 1.0, rc * rc, n1 > tiny && n2 > tiny),
-            Core3d::Vatistas2 { rc } => {
-                let k = rc * rc * r02;
-                let d = (c2 * c2 + k * k).sqrt();
-                (d, c2 / d, rc * rc * k / d, n1 > tiny && n2 > tiny)
-            }
-        };
-        if !ok {
+        let l = linearise(
+            core,
+            dot(c, c),
+            dot(r1, r2),
+            dot(r1, r1).sqrt(),
+            dot(r2, r2).sqrt(),
+            dot(r0, r0),
+        );
+        if l.phi == 0.0 && l.a1 == 0.0 {
             return Self::default();
         }
-        let pd = p12 * d;
-        let phi = INV_4PI * (s1 + s2) * (p12 - e) / pd;
-        let phi_s1 = INV_4PI * ((p12 - e) + (s1 + s2) * s2) / pd - phi / s1;
-        let phi_s2 = INV_4PI * ((p12 - e) + (s1 + s2) * s1) / pd - phi / s2;
-        let phi_e = -INV_4PI * (s1 + s2) / pd;
-        let phi_d = -phi / d;
-        // ∂c²/∂r₁ = 2 r₂ × c, ∂c²/∂r₂ = 2 c × r₁, ∂|r₀|²/∂r₁ = −∂|r₀|²/∂r₂ = 2 r₀ (r₀ = r₁ − r₂)
         let (r2c, cr1) = (cross(r2, c), cross(c, r1));
-        let dphi1 = std::array::from_fn(|i| {
-            phi_s1 * r1[i] / s1 + phi_e * r2[i] + phi_d * 2.0 * (d_c2 * r2c[i] + d_r02 * r0[i])
-        });
-        let dphi2 = std::array::from_fn(|i| {
-            phi_s2 * r2[i] / s2 + phi_e * r1[i] + phi_d * 2.0 * (d_c2 * cr1[i] - d_r02 * r0[i])
-        });
         Self {
             r1,
             r2,
             c,
-            phi,
-            dphi1,
-            dphi2,
+            phi: l.phi,
+            dphi1: std::array::from_fn(|i| {
+                l.a1 * r1[i] + l.b * r2[i] + l.kc * r2c[i] + l.k0 * r0[i]
+            }),
+            dphi2: std::array::from_fn(|i| {
+                l.a2 * r2[i] + l.b * r1[i] + l.kc * cr1[i] - l.k0 * r0[i]
+            }),
         }
     }
 

@@ -45,38 +45,6 @@ impl SegmentSet {
                 .collect(),
         }
     }
-
-    /// The segments of a wake sheet of `node_rows` rows of `ncols` nodes (rings `ns = ncols − 1`
-    /// per row, ring `(k, j)` at `k·ns + j`), as `WakeSheet::fill_segments` builds them; with
-    /// `skip_root` the root chordwise segments (cancelled by the image) are left out.
-    pub fn sheet(ncols: usize, node_rows: usize, skip_root: bool) -> Self {
-        let ns = ncols - 1;
-        let rr = node_rows.saturating_sub(1);
-        let node = |m: usize, j: usize| m * ncols + j;
-        let ring = |k: usize, j: usize| k * ns + j;
-        let mut segs = Vec::new();
-        for m in 0..node_rows {
-            for j in 0..ns {
-                segs.push(Seg {
-                    a: node(m, j),
-                    b: node(m, j + 1),
-                    plus: (m > 0).then(|| ring(m - 1, j)),
-                    minus: (m < rr).then(|| ring(m, j)),
-                });
-            }
-        }
-        for k in 0..rr {
-            for j in usize::from(skip_root)..=ns {
-                segs.push(Seg {
-                    a: node(k + 1, j),
-                    b: node(k, j),
-                    plus: (j > 0).then(|| ring(k, j - 1)),
-                    minus: (j < ns).then(|| ring(k, j)),
-                });
-            }
-        }
-        Self { segs }
-    }
 }
 
 /// The sources of one pass: segments, node positions, ring circulations, core, image.

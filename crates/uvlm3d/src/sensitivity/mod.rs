@@ -44,6 +44,7 @@
 
 mod biot_savart;
 mod loads;
+mod sheet;
 mod sweep;
 
 use kinematics::wing3d::{MotionParameter, WingKinematics3d};

@@ -8,6 +8,7 @@ use kinematics::wing3d::{FrameAdjoint, WingFrame3d, WingKinematics3d};
 use super::Functional;
 use super::biot_savart::{SegmentSet, SourceAdjoint, Sources, velocity, velocity_vjp};
 use super::loads::{LoadBar, frame_vjp, katz_plotkin_vjp, kutta_joukowski_vjp};
+use super::sheet::{Sheet, sheet_vjp};
 use crate::error::Uvlm3dError;
 use crate::geometry::{Collocation, Symmetry, WingGeometry};
 use crate::loads::{Coefficients, LoadContext, LoadMethod};
@@ -49,6 +50,23 @@ pub(crate) fn record(
         snaps.push(solver.snapshot());
     }
     Ok(Recording { solver, snaps })
+}
+
+fn soa(p: &[[f64; 3]]) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    (
+        p.iter().map(|v| v[0]).collect(),
+        p.iter().map(|v| v[1]).collect(),
+        p.iter().map(|v| v[2]).collect(),
+    )
+}
+
+/// `a −= b`, lane by lane.
+fn subtract(a: &mut [Vec<f64>], b: &[Vec<f64>]) {
+    for (x, y) in a.iter_mut().zip(b) {
+        for (p, q) in x.iter_mut().zip(y) {
+            *p -= q;
+        }
+    }
 }
 
 fn wake_nodes(s: &StepSnapshot) -> Vec<[f64; 3]> {
@@ -104,20 +122,33 @@ pub(crate) fn sweep(rec: &Recording, functionals: &[Functional]) -> Result<Lanes
             &zero_g
         };
         let wake_len = n * nshed;
-        let wake = wake_nodes(snap);
-        let wake_set = SegmentSet::sheet(ncols, n + 1, image);
-        let wake_src = Sources {
-            set: &wake_set,
-            nodes: &wake,
-            gamma: &wake_gamma[..wake_len],
-            core: cfg.wake_core,
-            image,
-        };
         let bound_src = Sources {
             set: &all_edges,
             nodes: &snap.nodes,
             gamma: &snap.gamma,
             core: cfg.bound_core,
+            image,
+        };
+        let wake_sheet = Sheet {
+            ncols,
+            x: &snap.wake_x,
+            y: &snap.wake_y,
+            z: &snap.wake_z,
+            gamma: &wake_gamma[..wake_len],
+            core: cfg.wake_core,
+            skip_root: image,
+            image,
+        };
+        let (bx, by, bz) = soa(&snap.nodes);
+        let neg_gamma: Vec<f64> = snap.gamma.iter().map(|g| -g).collect();
+        let bound_sheet = Sheet {
+            ncols: geom.ns + 1,
+            x: &bx,
+            y: &by,
+            z: &bz,
+            gamma: &neg_gamma,
+            core: cfg.bound_core,
+            skip_root: image,
             image,
         };
         let mut wb = WingBar {
@@ -200,25 +231,23 @@ pub(crate) fn sweep(rec: &Recording, functionals: &[Functional]) -> Result<Lanes
             })
             .collect();
         let mut mid_bar = zeros3(lanes, ne);
-        velocity_vjp(
-            &bound_src,
+        let mut neg_bar = zeros(lanes, nr);
+        sheet_vjp(
+            &bound_sheet,
             &mids,
             &vmid_bar,
-            SourceAdjoint {
-                targets: &mut mid_bar,
-                nodes: &mut wb.nodes,
-                gamma: Some(&mut g_cur),
-            },
+            &mut mid_bar,
+            &mut wb.nodes,
+            &mut neg_bar,
         );
-        velocity_vjp(
-            &wake_src,
+        subtract(&mut g_cur, &neg_bar);
+        sheet_vjp(
+            &wake_sheet,
             &mids,
             &vmid_bar,
-            SourceAdjoint {
-                targets: &mut mid_bar,
-                nodes: &mut w_bar,
-                gamma: Some(&mut gw_bar),
-            },
+            &mut mid_bar,
+            &mut w_bar,
+            &mut gw_bar,
         );
         for l in 0..lanes {
             for (e, mb) in edges.iter().zip(&mid_bar[l]) {
@@ -255,25 +284,23 @@ pub(crate) fn sweep(rec: &Recording, functionals: &[Functional]) -> Result<Lanes
                 add3(&mut wb.frames[l][i].n, -lambda[l][i], v);
             }
         }
-        velocity_vjp(
-            &bound_src,
+        // Γ held fixed: the strengths' adjoints of this pass are dropped
+        let mut fixed = zeros(lanes, nr);
+        sheet_vjp(
+            &bound_sheet,
             &cps,
             &a_bar,
-            SourceAdjoint {
-                targets: &mut cp_bar,
-                nodes: &mut wb.nodes,
-                gamma: None,
-            },
+            &mut cp_bar,
+            &mut wb.nodes,
+            &mut fixed,
         );
-        velocity_vjp(
-            &wake_src,
+        sheet_vjp(
+            &wake_sheet,
             &cps,
             &vw_bar,
-            SourceAdjoint {
-                targets: &mut cp_bar,
-                nodes: &mut w_bar,
-                gamma: Some(&mut gw_bar),
-            },
+            &mut cp_bar,
+            &mut w_bar,
+            &mut gw_bar,
         );
         for l in 0..lanes {
             for i in 0..nr {
@@ -319,39 +346,45 @@ pub(crate) fn sweep(rec: &Recording, functionals: &[Functional]) -> Result<Lanes
                     .iter()
                     .map(|w| w.iter().map(|v| v.map(|x| x * cfg.dt)).collect())
                     .collect();
-                let set0 = SegmentSet::sheet(ncols, n, image);
-                velocity_vjp(
-                    &Sources {
-                        set: &all_edges,
-                        nodes: &before.nodes,
-                        gamma: &before.gamma,
+                // the bound lattice of step n − 1 (ring strengths −Γ, the wake core)
+                let (px, py, pz) = soa(&before.nodes);
+                let neg: Vec<f64> = before.gamma.iter().map(|g| -g).collect();
+                let mut neg_bar = zeros(lanes, nr);
+                sheet_vjp(
+                    &Sheet {
+                        ncols: geom.ns + 1,
+                        x: &px,
+                        y: &py,
+                        z: &pz,
+                        gamma: &neg,
                         core: cfg.wake_core,
+                        skip_root: image,
                         image,
                     },
                     &w0,
                     &vbar,
-                    SourceAdjoint {
-                        targets: &mut w_bar,
-                        nodes: &mut x_prev,
-                        gamma: Some(&mut g_prev),
-                    },
+                    &mut w_bar,
+                    &mut x_prev,
+                    &mut neg_bar,
                 );
+                subtract(&mut g_prev, &neg_bar);
                 let mut tb = zeros3(lanes, w0.len());
-                velocity_vjp(
-                    &Sources {
-                        set: &set0,
-                        nodes: &w0,
+                sheet_vjp(
+                    &Sheet {
+                        ncols,
+                        x: &before.wake_x,
+                        y: &before.wake_y,
+                        z: &before.wake_z,
                         gamma: &wake_gamma[..wake_len - nshed],
                         core: cfg.wake_core,
+                        skip_root: image,
                         image,
                     },
                     &w0,
                     &vbar,
-                    SourceAdjoint {
-                        targets: &mut tb,
-                        nodes: &mut w_bar,
-                        gamma: Some(&mut gw_bar),
-                    },
+                    &mut tb,
+                    &mut w_bar,
+                    &mut gw_bar,
                 );
                 for l in 0..lanes {
                     for (w, t) in w_bar[l].iter_mut().zip(&tb[l]) {
