@@ -4,7 +4,9 @@
 use kinematics::morphing::ModeShape;
 use kinematics::spline::{PeriodicSpline, TimeLaw, frequency_from_reduced};
 use kinematics::wing3d::WingKinematics3d;
-use uvlm3d::sensitivity::{Functional, MeanGradients, cycle_mean_gradients, functional_gradients};
+use uvlm3d::sensitivity::{
+    Functional, MeanCoefficient, MeanGradients, cycle_mean_gradients, functional_gradients,
+};
 use uvlm3d::{
     Camber, Coefficients, Collocation, LatticeSpec, LoadMethod, Planform, SimulationConfig,
     Spacing, Symmetry, UnsteadyVlm, Uvlm3dError, WakeModel, WingGeometry, cycle_mean,
@@ -108,7 +110,15 @@ fn window() -> (f64, f64) {
 type Build = fn(&[f64]) -> WingKinematics3d;
 
 fn run(g: &WingGeometry, kin: Build, p: &[f64], wake: WakeModel, m: LoadMethod) -> MeanGradients {
-    cycle_mean_gradients(g.clone(), kin(p), config(wake), m, window()).unwrap()
+    cycle_mean_gradients(
+        g.clone(),
+        kin(p),
+        config(wake),
+        m,
+        window(),
+        &MeanCoefficient::ALL,
+    )
+    .unwrap()
 }
 
 /// The four means and η (flight power) of a plain simulation, for the differences.
@@ -361,7 +371,8 @@ fn bad_inputs_are_named_errors() {
                 kin.clone(),
                 cfg,
                 LoadMethod::KatzPlotkin,
-                (1e3, 2e3)
+                (1e3, 2e3),
+                &MeanCoefficient::ALL,
             )
             .unwrap_err()
         ),
@@ -370,4 +381,27 @@ fn bad_inputs_are_named_errors() {
     // laws that cannot be built never reach the solver: too few breakpoints, NaN parameters
     assert!(PeriodicSpline::new(1.0, &[0.0, 1.0]).is_err());
     assert!(TimeLaw::trig(0.0, f64::NAN, 1.0, 0.0).is_err());
+}
+
+#[test]
+fn a_subset_of_outputs_has_the_same_gradients_as_all_four() {
+    // each functional is its own lane of the sweep: asking for fewer changes no bit
+    let g = half(Camber::naca4(8, 3).unwrap());
+    for wake in [WakeModel::Prescribed, WakeModel::Free] {
+        let m = LoadMethod::KuttaJoukowski;
+        let all = run(&g, kinematics, &design(), wake, m);
+        let some = cycle_mean_gradients(
+            g.clone(),
+            kinematics(&design()),
+            config(wake),
+            m,
+            window(),
+            &[MeanCoefficient::CpFlight, MeanCoefficient::Cl],
+        )
+        .unwrap();
+        assert_eq!(some.d_mean[0], all.d_mean[0]);
+        assert_eq!(some.d_mean[3], all.d_mean[3]);
+        assert!(some.d_mean[1].is_empty() && some.d_mean[2].is_empty());
+        assert_eq!(some.mean, all.mean);
+    }
 }

@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 
 use super::parametrisation::{Mode, VariableKind};
 use super::{CycleMeans, InputPower, MorphingError, MorphingProblem, MorphingRun};
-use crate::sensitivity::cycle_mean_gradients;
+use crate::sensitivity::{MeanCoefficient, cycle_mean_gradients};
 
 /// Where [`MorphingProblem`]'s derivatives come from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -50,12 +50,17 @@ impl MorphingProblem {
         let (geom, kin, cfg) = self.case.parts_with_all_modes(&laws.twist, &laws.bending)?;
         let dt = cfg.dt;
         let t0 = std::time::Instant::now();
+        let power = match self.definition.power {
+            InputPower::Motion => MeanCoefficient::Cp,
+            InputPower::ForwardFlight => MeanCoefficient::CpFlight,
+        };
         let mg = cycle_mean_gradients(
             geom,
             kin,
             cfg,
             self.definition.loads,
             self.case.mean_window(),
+            &[MeanCoefficient::Cl, MeanCoefficient::Ct, power],
         )?;
         let result = self.case.summarise_history(
             mg.history.clone(),

@@ -152,25 +152,54 @@ pub fn functional_gradients(
     })
 }
 
+/// One cycle-mean coefficient ([`cycle_mean_gradients`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum MeanCoefficient {
+    /// `C̄_L`.
+    Cl,
+    /// `C̄_T`.
+    Ct,
+    /// `C̄_P` (work against the flapping and morphing motion).
+    Cp,
+    /// `C̄_P,flight` (Eq. 5.21 with forward flight).
+    CpFlight,
+}
+
+impl MeanCoefficient {
+    /// All four, in the order of [`MeanGradients::d_mean`].
+    pub const ALL: [MeanCoefficient; 4] = [
+        MeanCoefficient::Cl,
+        MeanCoefficient::Ct,
+        MeanCoefficient::Cp,
+        MeanCoefficient::CpFlight,
+    ];
+    fn index(self) -> usize {
+        self as usize
+    }
+}
+
 /// Cycle means and their gradients.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MeanGradients {
     /// The motion parameters, in gradient order.
     pub parameters: Vec<MotionParameter>,
-    /// Means over the window of the chosen method's coefficients.
+    /// Means over the window of the chosen method's coefficients (all four, whatever was
+    /// differentiated).
     pub mean: Coefficients,
-    /// Gradients of `C̄_L`, `C̄_T`, `C̄_P`, `C̄_P,flight`.
+    /// Gradients of `C̄_L`, `C̄_T`, `C̄_P`, `C̄_P,flight`; empty for a coefficient not asked
+    /// for.
     pub d_mean: [Vec<f64>; 4],
     /// The forward run's load history.
     pub history: Vec<StepRecord>,
 }
 
 impl MeanGradients {
-    /// `η = C̄_T/C̄_P` (Eq. 5.24) and its gradient.
+    /// `η = C̄_T/C̄_P` (Eq. 5.24) and its gradient (needs `Ct` and `Cp`).
     pub fn eta(&self) -> (f64, Vec<f64>) {
         self.ratio(2)
     }
-    /// `η = C̄_T/C̄_P,flight` (Eq. 5.24 with Eq. 5.21's forward-flight power) and its gradient.
+    /// `η = C̄_T/C̄_P,flight` (Eq. 5.24 with Eq. 5.21's forward-flight power) and its gradient
+    /// (needs `Ct` and `CpFlight`).
     pub fn eta_flight(&self) -> (f64, Vec<f64>) {
         self.ratio(3)
     }
@@ -186,14 +215,16 @@ impl MeanGradients {
 }
 
 /// Means of the coefficients of `method` over the steps with `t ∈ [t0, t1)` (as
-/// [`crate::cycle_mean`] selects them) and their exact gradients, by one forward run and one
-/// backward sweep ([`functional_gradients`] with four functionals).
+/// [`crate::cycle_mean`] selects them) and the exact gradients of those in `outputs`, by one
+/// forward run and one backward sweep ([`functional_gradients`], one functional per output:
+/// the sweep's cost grows with their number).
 pub fn cycle_mean_gradients(
     geom: WingGeometry,
     kin: WingKinematics3d,
     cfg: SimulationConfig,
     method: LoadMethod,
     window: (f64, f64),
+    outputs: &[MeanCoefficient],
 ) -> Result<MeanGradients, Uvlm3dError> {
     let (t0, t1) = window;
     let sel: Vec<bool> = (0..cfg.steps)
@@ -211,32 +242,56 @@ pub fn cycle_mean_gradients(
         });
     }
     let w = 1.0 / count as f64;
-    let functionals: Vec<Functional> = (0..4)
-        .map(|c| Functional {
+    let weights = |c: usize| -> Vec<[f64; 4]> {
+        sel.iter()
+            .map(|&s| {
+                let mut v = [0.0; 4];
+                if s {
+                    v[c] = w;
+                }
+                v
+            })
+            .collect()
+    };
+    // the four means always (their values), the asked ones differentiated
+    let mut functionals: Vec<Functional> = outputs
+        .iter()
+        .map(|o| Functional {
             method,
-            weights: sel
-                .iter()
-                .map(|&s| {
-                    let mut v = [0.0; 4];
-                    if s {
-                        v[c] = w;
-                    }
-                    v
-                })
-                .collect(),
+            weights: weights(o.index()),
         })
         .collect();
+    if functionals.is_empty() {
+        functionals.push(Functional {
+            method,
+            weights: weights(0),
+        });
+    }
     let r = functional_gradients(geom, kin, cfg, &functionals)?;
-    let [a, b, c, d]: [Vec<f64>; 4] = r.gradients.try_into().expect("four functionals");
+    let mean = means(&r.history, method, &sel, w);
+    let mut d_mean: [Vec<f64>; 4] = Default::default();
+    for (o, g) in outputs.iter().zip(r.gradients) {
+        d_mean[o.index()] = g;
+    }
     Ok(MeanGradients {
         parameters: r.parameters,
-        mean: Coefficients {
-            cl: r.values[0],
-            ct: r.values[1],
-            cp: r.values[2],
-            cp_flight: r.values[3],
-        },
-        d_mean: [a, b, c, d],
+        mean,
+        d_mean,
         history: r.history,
     })
+}
+
+/// `Σ_selected w·C` of the four coefficients (the values of the mean functionals).
+fn means(history: &[StepRecord], method: LoadMethod, sel: &[bool], w: f64) -> Coefficients {
+    let mut m = Coefficients::default();
+    for (r, &s) in history.iter().zip(sel) {
+        if s {
+            let c = coefficients(r, method);
+            m.cl += w * c.cl;
+            m.ct += w * c.ct;
+            m.cp += w * c.cp;
+            m.cp_flight += w * c.cp_flight;
+        }
+    }
+    m
 }

@@ -10,7 +10,7 @@
 use rayon::prelude::*;
 use uvlm_core::{Core3d, LawKind, LinearLaw};
 
-const TB: usize = 8;
+const TB: usize = 4;
 /// Targets per task (a multiple of `TB`); fixed, so sums do not depend on the thread count.
 const CHUNK: usize = 64;
 
