@@ -86,20 +86,32 @@ pub struct Linearisation {
 /// points the interaction is cut off as in the kernel.
 #[inline(always)]
 pub fn linearise(core: Core3d, c2: f64, e: f64, s1: f64, s2: f64, r02: f64) -> Linearisation {
+    let (i1, i2) = (1.0 / s1, 1.0 / s2);
     match LawKind::of(core) {
-        LawKind::Singular(l) => l.lin(c2, e, s1, s2, r02),
-        LawKind::CutOff(l) => l.lin(c2, e, s1, s2, r02),
-        LawKind::Rankine(l) => l.lin(c2, e, s1, s2, r02),
-        LawKind::Scully(l) => l.lin(c2, e, s1, s2, r02),
-        LawKind::Vatistas2(l) => l.lin(c2, e, s1, s2, r02),
+        LawKind::Singular(l) => l.lin(c2, e, s1, s2, i1, i2, r02),
+        LawKind::CutOff(l) => l.lin(c2, e, s1, s2, i1, i2, r02),
+        LawKind::Rankine(l) => l.lin(c2, e, s1, s2, i1, i2, r02),
+        LawKind::Scully(l) => l.lin(c2, e, s1, s2, i1, i2, r02),
+        LawKind::Vatistas2(l) => l.lin(c2, e, s1, s2, i1, i2, r02),
     }
 }
 
 /// A core's linearised law, branch-free (selects instead of early returns) so that a loop
 /// over targets vectorises.
 pub trait LinearLaw: Copy + Send + Sync {
-    /// See [`linearise`].
-    fn lin(&self, c2: f64, e: f64, s1: f64, s2: f64, r02: f64) -> Linearisation;
+    /// See [`linearise`]; `inv_s1 = 1/|r₁|`, `inv_s2 = 1/|r₂|` (shared per node by blocked
+    /// kernels).
+    #[allow(clippy::too_many_arguments)]
+    fn lin(
+        &self,
+        c2: f64,
+        e: f64,
+        s1: f64,
+        s2: f64,
+        inv_s1: f64,
+        inv_s2: f64,
+        r02: f64,
+    ) -> Linearisation;
 }
 
 /// The law of each [`Core3d`], for monomorphised kernels.
@@ -170,10 +182,17 @@ fn select(ok: bool, l: Linearisation) -> Linearisation {
 /// The cancelled singular law, cut off near the segment's body (`c² ≤ cut2`, `e < 0`) and
 /// within `end2` (squared) of its end points.
 #[inline(always)]
-fn line_law(c2: f64, e: f64, s1: f64, s2: f64, cut2: f64, end2: f64) -> Linearisation {
+#[allow(clippy::too_many_arguments)]
+fn line_law(
+    c2: f64,
+    e: f64,
+    (s1, s2): (f64, f64),
+    (inv_s1, inv_s2): (f64, f64),
+    cut2: f64,
+    end2: f64,
+) -> Linearisation {
     let p12 = s1 * s2;
     let inv_q = 1.0 / (p12 * (p12 + e));
-    let (inv_s1, inv_s2) = (1.0 / s1, 1.0 / s2);
     let phi = INV_4PI * (s1 + s2) * inv_q;
     let t = (2.0 * p12 + e) * inv_q;
     let ok = !(c2 <= cut2 && e < 0.0) && s1 * s1 > end2 && s2 * s2 > end2;
@@ -196,8 +215,8 @@ fn line_law(c2: f64, e: f64, s1: f64, s2: f64, cut2: f64, end2: f64) -> Linearis
 #[allow(clippy::too_many_arguments)]
 fn cored_law(
     e: f64,
-    s1: f64,
-    s2: f64,
+    (s1, s2): (f64, f64),
+    (inv_s1, inv_s2): (f64, f64),
     r02: f64,
     inv_d: f64,
     d_c2: f64,
@@ -205,8 +224,7 @@ fn cored_law(
 ) -> Linearisation {
     let tiny = REL_TINY2 * r02;
     let p12 = s1 * s2;
-    let inv_pd = inv_d / p12;
-    let (inv_s1, inv_s2) = (1.0 / s1, 1.0 / s2);
+    let inv_pd = inv_d * inv_s1 * inv_s2;
     let phi = INV_4PI * (s1 + s2) * (p12 - e) * inv_pd;
     let phi_d = -phi * inv_d;
     let ok = s1 * s1 > tiny && s2 * s2 > tiny;
@@ -226,45 +244,105 @@ fn cored_law(
 
 impl LinearLaw for SingularLaw {
     #[inline(always)]
-    fn lin(&self, c2: f64, e: f64, s1: f64, s2: f64, r02: f64) -> Linearisation {
+    fn lin(
+        &self,
+        c2: f64,
+        e: f64,
+        s1: f64,
+        s2: f64,
+        inv_s1: f64,
+        inv_s2: f64,
+        r02: f64,
+    ) -> Linearisation {
         let tiny = REL_TINY2 * r02;
-        line_law(c2, e, s1, s2, tiny * r02, tiny)
+        line_law(c2, e, (s1, s2), (inv_s1, inv_s2), tiny * r02, tiny)
     }
 }
 
 impl LinearLaw for CutOffLaw {
     #[inline(always)]
-    fn lin(&self, c2: f64, e: f64, s1: f64, s2: f64, r02: f64) -> Linearisation {
-        line_law(c2, e, s1, s2, self.eps2 * r02, self.eps2)
+    fn lin(
+        &self,
+        c2: f64,
+        e: f64,
+        s1: f64,
+        s2: f64,
+        inv_s1: f64,
+        inv_s2: f64,
+        r02: f64,
+    ) -> Linearisation {
+        line_law(
+            c2,
+            e,
+            (s1, s2),
+            (inv_s1, inv_s2),
+            self.eps2 * r02,
+            self.eps2,
+        )
     }
 }
 
 impl LinearLaw for RankineLaw {
     #[inline(always)]
-    fn lin(&self, c2: f64, e: f64, s1: f64, s2: f64, r02: f64) -> Linearisation {
+    fn lin(
+        &self,
+        c2: f64,
+        e: f64,
+        s1: f64,
+        s2: f64,
+        inv_s1: f64,
+        inv_s2: f64,
+        r02: f64,
+    ) -> Linearisation {
         let k = self.rc2 * r02;
         let outside = c2 > k;
         let d = if outside { c2 } else { k };
         let (d_c2, d_r02) = if outside { (1.0, 0.0) } else { (0.0, self.rc2) };
-        cored_law(e, s1, s2, r02, 1.0 / d, d_c2, d_r02)
+        cored_law(e, (s1, s2), (inv_s1, inv_s2), r02, 1.0 / d, d_c2, d_r02)
     }
 }
 
 impl LinearLaw for ScullyLaw {
     #[inline(always)]
-    fn lin(&self, c2: f64, e: f64, s1: f64, s2: f64, r02: f64) -> Linearisation {
+    fn lin(
+        &self,
+        c2: f64,
+        e: f64,
+        s1: f64,
+        s2: f64,
+        inv_s1: f64,
+        inv_s2: f64,
+        r02: f64,
+    ) -> Linearisation {
         let d = c2 + self.rc2 * r02;
-        cored_law(e, s1, s2, r02, 1.0 / d, 1.0, self.rc2)
+        cored_law(e, (s1, s2), (inv_s1, inv_s2), r02, 1.0 / d, 1.0, self.rc2)
     }
 }
 
 impl LinearLaw for Vatistas2Law {
     #[inline(always)]
-    fn lin(&self, c2: f64, e: f64, s1: f64, s2: f64, r02: f64) -> Linearisation {
+    fn lin(
+        &self,
+        c2: f64,
+        e: f64,
+        s1: f64,
+        s2: f64,
+        inv_s1: f64,
+        inv_s2: f64,
+        r02: f64,
+    ) -> Linearisation {
         let k = self.rc2 * r02;
         let d = (c2 * c2 + k * k).sqrt();
         let inv_d = 1.0 / d;
-        cored_law(e, s1, s2, r02, inv_d, c2 * inv_d, self.rc2 * k * inv_d)
+        cored_law(
+            e,
+            (s1, s2),
+            (inv_s1, inv_s2),
+            r02,
+            inv_d,
+            c2 * inv_d,
+            self.rc2 * k * inv_d,
+        )
     }
 }
 

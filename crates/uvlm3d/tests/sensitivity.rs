@@ -405,3 +405,56 @@ fn a_subset_of_outputs_has_the_same_gradients_as_all_four() {
         assert_eq!(some.mean, all.mean);
     }
 }
+
+#[test]
+fn per_step_lift_and_thrust_gradients_equal_central_differences() {
+    // C_L(t_k) and C_T(t_k) of single steps (weights e_k), the per-step outputs of the issue,
+    // free wake, both load methods, through the general functional interface.
+    let g = half(Camber::naca4(8, 3).unwrap());
+    let p0 = design();
+    let steps = STEPS_PER_CYCLE * CYCLES;
+    for m in [LoadMethod::KatzPlotkin, LoadMethod::KuttaJoukowski] {
+        let picks = [(steps - 1, 0), (steps - 4, 1), (3, 0)];
+        let fs: Vec<Functional> = picks
+            .iter()
+            .map(|&(k, c)| {
+                let mut w = vec![[0.0; 4]; steps];
+                w[k][c] = 1.0;
+                Functional {
+                    method: m,
+                    weights: w,
+                }
+            })
+            .collect();
+        let r =
+            functional_gradients(g.clone(), kinematics(&p0), config(WakeModel::Free), &fs).unwrap();
+        let value = |p: &[f64], k: usize, c: usize| {
+            let mut sim =
+                UnsteadyVlm::new(g.clone(), kinematics(p), config(WakeModel::Free)).unwrap();
+            sim.run().unwrap();
+            let rec = sim.history()[k];
+            let co = match m {
+                LoadMethod::KatzPlotkin => rec.katz_plotkin,
+                LoadMethod::KuttaJoukowski => rec.kutta_joukowski,
+            };
+            [co.cl, co.ct][c]
+        };
+        for (l, &(k, c)) in picks.iter().enumerate() {
+            let scale = r.gradients[l].iter().fold(0.0f64, |s, v| s.max(v.abs()));
+            for j in 0..p0.len() {
+                // central differences, h = 1e-5: truncation and round-off both ≲ 1e-9 of the
+                // O(1) coefficients; compared at 1e-6 of the gradient's scale
+                let h = 1e-5;
+                let (mut pp, mut pm) = (p0.clone(), p0.clone());
+                pp[j] += h;
+                pm[j] -= h;
+                let fd = (value(&pp, k, c) - value(&pm, k, c)) / (2.0 * h);
+                let ad = r.gradients[l][j];
+                assert!(
+                    (ad - fd).abs() <= 1e-6 * fd.abs().max(1e-3 * scale),
+                    "{m:?} step {k} coefficient {c} parameter {j}: {ad} vs {fd}"
+                );
+            }
+        }
+    }
+}

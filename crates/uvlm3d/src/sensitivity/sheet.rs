@@ -65,17 +65,31 @@ struct Row {
     y: Vec<[f64; TB]>,
     z: Vec<[f64; TB]>,
     n: Vec<[f64; TB]>,
+    /// `1/|r|`.
+    inv: Vec<[f64; TB]>,
 }
 
-type Rel<'a> = (&'a [f64; TB], &'a [f64; TB], &'a [f64; TB], &'a [f64; TB]);
+type Rel<'a> = (
+    &'a [f64; TB],
+    &'a [f64; TB],
+    &'a [f64; TB],
+    &'a [f64; TB],
+    &'a [f64; TB],
+);
 
 fn at(r: &Row, j: usize) -> Rel<'_> {
-    (&r.x[j], &r.y[j], &r.z[j], &r.n[j])
+    (&r.x[j], &r.y[j], &r.z[j], &r.n[j], &r.inv[j])
 }
 
 impl Row {
     fn fit(&mut self, n: usize) {
-        for b in [&mut self.x, &mut self.y, &mut self.z, &mut self.n] {
+        for b in [
+            &mut self.x,
+            &mut self.y,
+            &mut self.z,
+            &mut self.n,
+            &mut self.inv,
+        ] {
             b.resize(n, [0.0; TB]);
         }
     }
@@ -121,6 +135,8 @@ fn segment<L: LinearLaw>(
             x1 * x2 + y1 * y2 + z1 * z2,
             s1,
             s2,
+            r1.4[i],
+            r2.4[i],
             ox * ox + oy * oy + oz * oz,
         );
         // r₂ × c and c × r₁
@@ -210,7 +226,9 @@ fn block<L: LinearLaw>(
                 cur.x[j][i] = a;
                 cur.y[j][i] = b;
                 cur.z[j][i] = c;
-                cur.n[j][i] = (a * a + b * b + c * c).sqrt();
+                let r = (a * a + b * b + c * c).sqrt();
+                cur.n[j][i] = r;
+                cur.inv[j][i] = 1.0 / r;
             }
         }
         for j in 0..nc - 1 {
