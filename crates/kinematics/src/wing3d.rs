@@ -146,6 +146,17 @@ pub struct WingKinematics3d {
     gl_w: [f64; GL_N],
 }
 
+/// The state of one point in the wing frame before the rotation (`WingKinematics3d::point`).
+struct LocalState {
+    /// Span station `|y|`.
+    y: f64,
+    /// `[β, β̇]`.
+    beta: [f64; 2],
+    /// Deformed position and its rate.
+    xl: [f64; 3],
+    xl_dot: [f64; 3],
+}
+
 /// Instantaneous scalar state of the laws, evaluated once per time step.
 #[derive(Debug, Clone)]
 pub struct WingFrame3d {
@@ -323,10 +334,10 @@ impl WingKinematics3d {
         Ok([0.5 * y * c, 0.5 * y * dc])
     }
 
-    /// Position and velocity (Eq. 5.25 and its exact time derivative) of the material point
-    /// `x0` of the undeformed wing, with frame `f = self.frame(t)`.
-    pub fn point(&self, f: &WingFrame3d, x0: [f64; 3]) -> Result<PointState3d, KinematicsError> {
-        let mirror = x0[1] < 0.0;
+    /// The local twist `[β, β̇]` at the point's span station and its deformed position
+    /// `X₀ + γ_b^c i_y + γ_b i_z` in the wing frame with its rate (Eq. 5.25 before `[T]`), for
+    /// the right-wing image of `x0`.
+    fn local_state(&self, f: &WingFrame3d, x0: [f64; 3]) -> Result<LocalState, KinematicsError> {
         let y = x0[1].abs();
         let (mut beta, mut beta_dot) = (0.0, 0.0);
         for (shape, a) in &f.twist {
@@ -341,8 +352,24 @@ impl WingKinematics3d {
             gb_dot += a[1] * v;
         }
         let [gc, gc_dot] = self.length_correction(f, y)?;
-        let xl = [x0[0], y + gc, x0[2] + gb];
-        let xl_dot = [0.0, gc_dot, gb_dot];
+        Ok(LocalState {
+            y,
+            beta: [beta, beta_dot],
+            xl: [x0[0], y + gc, x0[2] + gb],
+            xl_dot: [0.0, gc_dot, gb_dot],
+        })
+    }
+
+    /// Position and velocity (Eq. 5.25 and its exact time derivative) of the material point
+    /// `x0` of the undeformed wing, with frame `f = self.frame(t)`.
+    pub fn point(&self, f: &WingFrame3d, x0: [f64; 3]) -> Result<PointState3d, KinematicsError> {
+        let mirror = x0[1] < 0.0;
+        let LocalState {
+            beta: [beta, beta_dot],
+            xl,
+            xl_dot,
+            ..
+        } = self.local_state(f, x0)?;
         let (t, dt) = if f.twist.is_empty() {
             (f.t, f.dt)
         } else {

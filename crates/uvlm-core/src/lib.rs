@@ -57,8 +57,8 @@ pub use core2d::{Core2d, point_vortex_velocity, point_vortex_vorticity};
 pub use core3d::{Core3d, ring_velocity, segment_velocity};
 pub use error::CoreError;
 pub use tangent3d::{
-    CutOffLaw, LawKind, LinearLaw, Linearisation, RankineLaw, ScullyLaw, SegmentAdjoint,
-    SegmentTangent, SingularLaw, Vatistas2Law, linearise,
+    CutOffLaw, Invariants, LawKind, LinearLaw, Linearisation, RankineLaw, ScullyLaw,
+    SegmentAdjoint, SegmentTangent, SingularLaw, Vatistas2Law, linearise,
 };
 pub use wake::{Wake2d, WakeLattice3d};
 

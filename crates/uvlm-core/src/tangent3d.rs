@@ -86,32 +86,48 @@ pub struct Linearisation {
 /// points the interaction is cut off as in the kernel.
 #[inline(always)]
 pub fn linearise(core: Core3d, c2: f64, e: f64, s1: f64, s2: f64, r02: f64) -> Linearisation {
-    let (i1, i2) = (1.0 / s1, 1.0 / s2);
+    let v = Invariants {
+        c2,
+        e,
+        s1,
+        s2,
+        inv_s1: 1.0 / s1,
+        inv_s2: 1.0 / s2,
+        r02,
+    };
     match LawKind::of(core) {
-        LawKind::Singular(l) => l.lin(c2, e, s1, s2, i1, i2, r02),
-        LawKind::CutOff(l) => l.lin(c2, e, s1, s2, i1, i2, r02),
-        LawKind::Rankine(l) => l.lin(c2, e, s1, s2, i1, i2, r02),
-        LawKind::Scully(l) => l.lin(c2, e, s1, s2, i1, i2, r02),
-        LawKind::Vatistas2(l) => l.lin(c2, e, s1, s2, i1, i2, r02),
+        LawKind::Singular(l) => l.lin(v),
+        LawKind::CutOff(l) => l.lin(v),
+        LawKind::Rankine(l) => l.lin(v),
+        LawKind::Scully(l) => l.lin(v),
+        LawKind::Vatistas2(l) => l.lin(v),
     }
+}
+
+/// The invariants of one segment–target interaction that the laws read.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Invariants {
+    /// `c² = |r₁ × r₂|²`.
+    pub c2: f64,
+    /// `e = r₁·r₂`.
+    pub e: f64,
+    /// `|r₁|`.
+    pub s1: f64,
+    /// `|r₂|`.
+    pub s2: f64,
+    /// `1/|r₁|` (shared per node by blocked kernels).
+    pub inv_s1: f64,
+    /// `1/|r₂|`.
+    pub inv_s2: f64,
+    /// `|r₀|² = |r₁ − r₂|²`.
+    pub r02: f64,
 }
 
 /// A core's linearised law, branch-free (selects instead of early returns) so that a loop
 /// over targets vectorises.
 pub trait LinearLaw: Copy + Send + Sync {
-    /// See [`linearise`]; `inv_s1 = 1/|r₁|`, `inv_s2 = 1/|r₂|` (shared per node by blocked
-    /// kernels).
-    #[allow(clippy::too_many_arguments)]
-    fn lin(
-        &self,
-        c2: f64,
-        e: f64,
-        s1: f64,
-        s2: f64,
-        inv_s1: f64,
-        inv_s2: f64,
-        r02: f64,
-    ) -> Linearisation;
+    /// See [`linearise`].
+    fn lin(&self, v: Invariants) -> Linearisation;
 }
 
 /// The law of each [`Core3d`], for monomorphised kernels.
@@ -182,15 +198,16 @@ fn select(ok: bool, l: Linearisation) -> Linearisation {
 /// The cancelled singular law, cut off near the segment's body (`c² ≤ cut2`, `e < 0`) and
 /// within `end2` (squared) of its end points.
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn line_law(
-    c2: f64,
-    e: f64,
-    (s1, s2): (f64, f64),
-    (inv_s1, inv_s2): (f64, f64),
-    cut2: f64,
-    end2: f64,
-) -> Linearisation {
+fn line_law(v: Invariants, cut2: f64, end2: f64) -> Linearisation {
+    let Invariants {
+        c2,
+        e,
+        s1,
+        s2,
+        inv_s1,
+        inv_s2,
+        ..
+    } = v;
     let p12 = s1 * s2;
     let inv_q = 1.0 / (p12 * (p12 + e));
     let phi = INV_4PI * (s1 + s2) * inv_q;
@@ -209,19 +226,19 @@ fn line_law(
     )
 }
 
-/// A cored law with denominator `D` (given as `1/D`) and its partials `∂D/∂c²`, `∂D/∂|r₀|²`, counted where
-/// both end points are farther than `REL_TINY2·|r₀|²` (squared).
+/// A cored law with denominator `D` (given as `1/D`) and its partials `∂D/∂c²`, `∂D/∂|r₀|²`,
+/// counted where both end points are farther than `REL_TINY2·|r₀|²` (squared).
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn cored_law(
-    e: f64,
-    (s1, s2): (f64, f64),
-    (inv_s1, inv_s2): (f64, f64),
-    r02: f64,
-    inv_d: f64,
-    d_c2: f64,
-    d_r02: f64,
-) -> Linearisation {
+fn cored_law(v: Invariants, inv_d: f64, d_c2: f64, d_r02: f64) -> Linearisation {
+    let Invariants {
+        e,
+        s1,
+        s2,
+        inv_s1,
+        inv_s2,
+        r02,
+        ..
+    } = v;
     let tiny = REL_TINY2 * r02;
     let p12 = s1 * s2;
     let inv_pd = inv_d * inv_s1 * inv_s2;
@@ -244,105 +261,43 @@ fn cored_law(
 
 impl LinearLaw for SingularLaw {
     #[inline(always)]
-    fn lin(
-        &self,
-        c2: f64,
-        e: f64,
-        s1: f64,
-        s2: f64,
-        inv_s1: f64,
-        inv_s2: f64,
-        r02: f64,
-    ) -> Linearisation {
-        let tiny = REL_TINY2 * r02;
-        line_law(c2, e, (s1, s2), (inv_s1, inv_s2), tiny * r02, tiny)
+    fn lin(&self, v: Invariants) -> Linearisation {
+        let tiny = REL_TINY2 * v.r02;
+        line_law(v, tiny * v.r02, tiny)
     }
 }
 
 impl LinearLaw for CutOffLaw {
     #[inline(always)]
-    fn lin(
-        &self,
-        c2: f64,
-        e: f64,
-        s1: f64,
-        s2: f64,
-        inv_s1: f64,
-        inv_s2: f64,
-        r02: f64,
-    ) -> Linearisation {
-        line_law(
-            c2,
-            e,
-            (s1, s2),
-            (inv_s1, inv_s2),
-            self.eps2 * r02,
-            self.eps2,
-        )
+    fn lin(&self, v: Invariants) -> Linearisation {
+        line_law(v, self.eps2 * v.r02, self.eps2)
     }
 }
 
 impl LinearLaw for RankineLaw {
     #[inline(always)]
-    fn lin(
-        &self,
-        c2: f64,
-        e: f64,
-        s1: f64,
-        s2: f64,
-        inv_s1: f64,
-        inv_s2: f64,
-        r02: f64,
-    ) -> Linearisation {
-        let k = self.rc2 * r02;
-        let outside = c2 > k;
-        let d = if outside { c2 } else { k };
+    fn lin(&self, v: Invariants) -> Linearisation {
+        let k = self.rc2 * v.r02;
+        let outside = v.c2 > k;
+        let d = if outside { v.c2 } else { k };
         let (d_c2, d_r02) = if outside { (1.0, 0.0) } else { (0.0, self.rc2) };
-        cored_law(e, (s1, s2), (inv_s1, inv_s2), r02, 1.0 / d, d_c2, d_r02)
+        cored_law(v, 1.0 / d, d_c2, d_r02)
     }
 }
 
 impl LinearLaw for ScullyLaw {
     #[inline(always)]
-    fn lin(
-        &self,
-        c2: f64,
-        e: f64,
-        s1: f64,
-        s2: f64,
-        inv_s1: f64,
-        inv_s2: f64,
-        r02: f64,
-    ) -> Linearisation {
-        let d = c2 + self.rc2 * r02;
-        cored_law(e, (s1, s2), (inv_s1, inv_s2), r02, 1.0 / d, 1.0, self.rc2)
+    fn lin(&self, v: Invariants) -> Linearisation {
+        cored_law(v, 1.0 / (v.c2 + self.rc2 * v.r02), 1.0, self.rc2)
     }
 }
 
 impl LinearLaw for Vatistas2Law {
     #[inline(always)]
-    fn lin(
-        &self,
-        c2: f64,
-        e: f64,
-        s1: f64,
-        s2: f64,
-        inv_s1: f64,
-        inv_s2: f64,
-        r02: f64,
-    ) -> Linearisation {
-        let k = self.rc2 * r02;
-        let d = (c2 * c2 + k * k).sqrt();
-        let inv_d = 1.0 / d;
-        cored_law(
-            e,
-            (s1, s2),
-            (inv_s1, inv_s2),
-            r02,
-            inv_d,
-            c2 * inv_d,
-            self.rc2 * k * inv_d,
-        )
+    fn lin(&self, v: Invariants) -> Linearisation {
+        let k = self.rc2 * v.r02;
+        let inv_d = 1.0 / (v.c2 * v.c2 + k * k).sqrt();
+        cored_law(v, inv_d, v.c2 * inv_d, self.rc2 * k * inv_d)
     }
 }
 

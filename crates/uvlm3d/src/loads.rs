@@ -153,12 +153,21 @@ pub(crate) struct LoadContext<'a> {
 }
 
 impl LoadContext<'_> {
-    fn finish(&self, f: [f64; 3], p_in: f64, p_flight: f64) -> Coefficients {
+    /// `(m, qS)`: the multiplicity of the discretised part (2 for a half wing with its image)
+    /// and the free-stream dynamic pressure times the whole planform area.
+    pub(crate) fn scales(&self) -> (f64, f64) {
         let mult = match self.geom.symmetry {
             Symmetry::HalfWithImage => 2.0,
             Symmetry::Full => 1.0,
         };
-        let qs = 0.5 * self.density * self.speed * self.speed * self.geom.area;
+        (
+            mult,
+            0.5 * self.density * self.speed * self.speed * self.geom.area,
+        )
+    }
+
+    fn finish(&self, f: [f64; 3], p_in: f64, p_flight: f64) -> Coefficients {
+        let (mult, qs) = self.scales();
         Coefficients {
             cl: mult * f[2] / qs,
             ct: -mult * f[0] / qs,

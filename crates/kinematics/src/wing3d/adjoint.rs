@@ -10,7 +10,7 @@
 //! differentiated exactly (no differences): the rotation sequence by its factors' derivatives,
 //! the length-preserving correction through its Gauss–Legendre rule.
 
-use super::{GL_N, WingFrame3d, WingKinematics3d, matmul};
+use super::{GL_N, LocalState, WingFrame3d, WingKinematics3d, matmul};
 use crate::planar::KinematicsError;
 use crate::spline::{LawParameter, TimeLaw};
 
@@ -192,27 +192,17 @@ impl WingKinematics3d {
         velocity_bar: [f64; 3],
         acc: &mut FrameAdjoint,
     ) -> Result<(), KinematicsError> {
-        let y = x0[1].abs();
         let (mut pb, mut vb) = (position_bar, velocity_bar);
         if x0[1] < 0.0 {
             pb[1] = -pb[1];
             vb[1] = -vb[1];
         }
-        let (mut beta, mut beta_dot) = (0.0, 0.0);
-        for (shape, a) in &f.twist {
-            let v = shape.eval(y, self.span)[0];
-            beta += a[0] * v;
-            beta_dot += a[1] * v;
-        }
-        let (mut gb, mut gb_dot) = (0.0, 0.0);
-        for (shape, a) in &f.bend {
-            let v = shape.eval(y, self.span)[0];
-            gb += a[0] * v;
-            gb_dot += a[1] * v;
-        }
-        let [gc, gc_dot] = self.length_correction(f, y)?;
-        let xl = [x0[0], y + gc, x0[2] + gb];
-        let xl_dot = [0.0, gc_dot, gb_dot];
+        let LocalState {
+            y,
+            beta: [beta, beta_dot],
+            xl,
+            xl_dot,
+        } = self.local_state(f, x0)?;
         let [phi, phi_dot] = f.phi;
         let d = |ka, kp, kb| self.rotation_derivative(phi, beta, ka, kp, kb);
         let (t, t_a, t_p, t_b) = (d(0, 0, 0), d(1, 0, 0), d(0, 1, 0), d(0, 0, 1));

@@ -1,7 +1,6 @@
 //! Reverse of the load methods (Section 5.2: Katz & Plotkin, Eqs. 5.11–5.20; Kutta–Joukowski)
 //! and of the power forms (Eqs. 5.21–5.23), line by line against `crate::loads`.
 
-use crate::geometry::Symmetry;
 use crate::loads::{Coefficients, LoadContext, PanelFrame};
 
 fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
@@ -64,11 +63,7 @@ impl LoadBar {
 
 /// `(F̄, P̄_in, P̄_flight)` from the coefficient adjoints (reverse of `LoadContext::finish`).
 fn finish_bar(c: &LoadContext<'_>, bar: Coefficients) -> ([f64; 3], f64, f64) {
-    let mult = match c.geom.symmetry {
-        Symmetry::HalfWithImage => 2.0,
-        Symmetry::Full => 1.0,
-    };
-    let qs = 0.5 * c.density * c.speed * c.speed * c.geom.area;
+    let (mult, qs) = c.scales();
     (
         [-mult * bar.ct / qs, 0.0, mult * bar.cl / qs],
         mult * bar.cp / (qs * c.speed),

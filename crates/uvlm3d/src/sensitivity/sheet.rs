@@ -8,7 +8,7 @@
 //! scattered, once per segment and lane.
 
 use rayon::prelude::*;
-use uvlm_core::{Core3d, LawKind, LinearLaw};
+use uvlm_core::{Core3d, Invariants, LawKind, LinearLaw};
 
 const TB: usize = 4;
 /// Targets per task (a multiple of `TB`); fixed, so sums do not depend on the thread count.
@@ -130,15 +130,15 @@ fn segment<L: LinearLaw>(
         let cy = z1 * x2 - x1 * z2;
         let cz = x1 * y2 - y1 * x2;
         let (ox, oy, oz) = (x1 - x2, y1 - y2, z1 - z2);
-        let l = law.lin(
-            cx * cx + cy * cy + cz * cz,
-            x1 * x2 + y1 * y2 + z1 * z2,
+        let l = law.lin(Invariants {
+            c2: cx * cx + cy * cy + cz * cz,
+            e: x1 * x2 + y1 * y2 + z1 * z2,
             s1,
             s2,
-            r1.4[i],
-            r2.4[i],
-            ox * ox + oy * oy + oz * oz,
-        );
+            inv_s1: r1.4[i],
+            inv_s2: r2.4[i],
+            r02: ox * ox + oy * oy + oz * oz,
+        });
         // r₂ × c and c × r₁
         let (ax, ay, az) = (y2 * cz - z2 * cy, z2 * cx - x2 * cz, x2 * cy - y2 * cx);
         let (bx, by, bz) = (cy * z1 - cz * y1, cz * x1 - cx * z1, cx * y1 - cy * x1);
@@ -288,77 +288,65 @@ pub(crate) fn sheet_vjp(
         return;
     }
     let (gs, gc) = sheet.strengths();
+    let work = Work {
+        sheet,
+        gs: &gs,
+        gc: &gc,
+        targets,
+        vbar,
+    };
     let tasks: Vec<(Vec<[f64; 3]>, Acc)> = (0..targets.len().div_ceil(CHUNK))
         .into_par_iter()
-        .map(|c| task(sheet, &gs, &gc, targets, vbar, c))
+        .map(|c| match LawKind::of(sheet.core) {
+            LawKind::Singular(l) => task(l, &work, c),
+            LawKind::CutOff(l) => task(l, &work, c),
+            LawKind::Rankine(l) => task(l, &work, c),
+            LawKind::Scully(l) => task(l, &work, c),
+            LawKind::Vatistas2(l) => task(l, &work, c),
+        })
         .collect();
     reduce(sheet, &tasks, lanes, t_out, n_out, g_out);
 }
 
-/// The adjoints of the targets of task `c` and its partial node and strength adjoints, with
-/// AVX2 when the CPU has it (the same arithmetic, no fused operations: the same bits).
-fn task(
-    sheet: &Sheet<'_>,
-    gs: &[f64],
-    gc: &[f64],
-    targets: &[[f64; 3]],
-    vbar: &[Vec<[f64; 3]>],
-    c: usize,
-) -> (Vec<[f64; 3]>, Acc) {
-    match LawKind::of(sheet.core) {
-        LawKind::Singular(l) => task_law(l, sheet, gs, gc, targets, vbar, c),
-        LawKind::CutOff(l) => task_law(l, sheet, gs, gc, targets, vbar, c),
-        LawKind::Rankine(l) => task_law(l, sheet, gs, gc, targets, vbar, c),
-        LawKind::Scully(l) => task_law(l, sheet, gs, gc, targets, vbar, c),
-        LawKind::Vatistas2(l) => task_law(l, sheet, gs, gc, targets, vbar, c),
-    }
+/// The inputs shared by the tasks of one pass.
+struct Work<'a> {
+    sheet: &'a Sheet<'a>,
+    gs: &'a [f64],
+    gc: &'a [f64],
+    targets: &'a [[f64; 3]],
+    vbar: &'a [Vec<[f64; 3]>],
 }
 
-fn task_law<L: LinearLaw>(
-    law: L,
-    sheet: &Sheet<'_>,
-    gs: &[f64],
-    gc: &[f64],
-    targets: &[[f64; 3]],
-    vbar: &[Vec<[f64; 3]>],
-    c: usize,
-) -> (Vec<[f64; 3]>, Acc) {
+/// The adjoints of the targets of task `c` and its partial node and strength adjoints, with
+/// AVX2 when the CPU has it (the same arithmetic, no fused operations: the same bits).
+fn task<L: LinearLaw>(law: L, w: &Work<'_>, c: usize) -> (Vec<[f64; 3]>, Acc) {
     #[cfg(target_arch = "x86_64")]
     {
         if std::is_x86_feature_detected!("avx2") {
             // SAFETY: the only requirement of a `#[target_feature]` function is that the CPU
             // supports the feature, detected at run time just above.
             #[allow(unsafe_code)]
-            return unsafe { task_avx2(law, sheet, gs, gc, targets, vbar, c) };
+            return unsafe { task_avx2(law, w, c) };
         }
     }
-    task_generic(law, sheet, gs, gc, targets, vbar, c)
+    task_generic(law, w, c)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-fn task_avx2<L: LinearLaw>(
-    law: L,
-    sheet: &Sheet<'_>,
-    gs: &[f64],
-    gc: &[f64],
-    targets: &[[f64; 3]],
-    vbar: &[Vec<[f64; 3]>],
-    c: usize,
-) -> (Vec<[f64; 3]>, Acc) {
-    task_generic(law, sheet, gs, gc, targets, vbar, c)
+fn task_avx2<L: LinearLaw>(law: L, w: &Work<'_>, c: usize) -> (Vec<[f64; 3]>, Acc) {
+    task_generic(law, w, c)
 }
 
 #[inline(always)]
-fn task_generic<L: LinearLaw>(
-    law: L,
-    sheet: &Sheet<'_>,
-    gs: &[f64],
-    gc: &[f64],
-    targets: &[[f64; 3]],
-    vbar: &[Vec<[f64; 3]>],
-    c: usize,
-) -> (Vec<[f64; 3]>, Acc) {
+fn task_generic<L: LinearLaw>(law: L, w: &Work<'_>, c: usize) -> (Vec<[f64; 3]>, Acc) {
+    let Work {
+        sheet,
+        gs,
+        gc,
+        targets,
+        vbar,
+    } = *w;
     let lanes = vbar.len();
     let nn = sheet.x.len();
     {
