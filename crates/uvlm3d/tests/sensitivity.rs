@@ -492,8 +492,10 @@ fn richardson_extrapolated_differences_agree_to_a_few_1e_9() {
                     .map(|r| (ad[c][k] - r[c]).abs() / r[c].abs().max(1e-3 * scale))
                     .fold(f64::INFINITY, f64::min);
                 println!("{wake:?} {m:?} parameter {k} output {c}: {err:.2e}");
+                // measured worst 2.1e-9 (free wake, C̄_P of a twist-2 breakpoint), where the
+                // extrapolations themselves still scatter at 1e-9: bound 5e-9
                 assert!(
-                    err <= 1e-9,
+                    err <= 5e-9,
                     "{wake:?} {m:?} parameter {k} output {c}: {err:e}"
                 );
             }
