@@ -16,13 +16,21 @@ use uvlm_core::Core3d;
 /// Chord of every [`FlappingCase`] wing: lengths are in chords, times in `c/U`.
 const CHORD: f64 = 1.0;
 
-/// A rectangular wing in forward flight with sinusoidal flapping (Eq. 5.26), plunging, and an
+/// A rectangular (or straight-tapered, swept) wing in forward flight with sinusoidal flapping (Eq. 5.26), plunging, and an
 /// optional first twist mode `β₁(t) F₁` (Section 5.4.2). Angles in degrees; the reduced
 /// frequency is `k = ωc/(2U)` with `ω` the angular frequency, shared by all motions.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FlappingCase {
-    /// Aspect ratio `b²/S = b/c` (> 0).
+    /// Aspect ratio `b²/S = b/c̄` (> 0), `c̄` the mean chord (1).
     pub aspect_ratio: f64,
+    /// Taper ratio `c_tip/c_root` of a straight-tapered planform (> 0; 1: rectangular). The
+    /// mean chord stays 1 (root chord `2/(1 + λ)`), so the span, area and aspect ratio do not
+    /// change with it.
+    pub taper_ratio: f64,
+    /// Leading-edge sweep angle (deg, |Λ| < 60; 0: unswept). The twist modes turn each section
+    /// about the root leading edge's spanwise axis (`y`), as in Eq. 5.25, not about its own
+    /// leading edge.
+    pub sweep_le_deg: f64,
     /// Camber line.
     pub camber: Camber,
     /// Chordwise panels.
@@ -80,6 +88,8 @@ impl FlappingCase {
     pub fn table_5_1() -> Self {
         Self {
             aspect_ratio: 6.0,
+            taper_ratio: 1.0,
+            sweep_le_deg: 0.0,
             camber: Camber::Flat,
             chordwise: 6,
             spanwise: 20,
@@ -165,6 +175,14 @@ impl FlappingCase {
 
     fn validate(&self) -> Result<(), Uvlm3dError> {
         positive("aspect_ratio", self.aspect_ratio)?;
+        positive("taper_ratio", self.taper_ratio)?;
+        if !(self.sweep_le_deg.is_finite() && self.sweep_le_deg.abs() < 60.0) {
+            return Err(Uvlm3dError::OutOfRange {
+                field: "sweep_le_deg",
+                value: self.sweep_le_deg,
+                range: "(−60, 60)",
+            });
+        }
         positive("k", self.k)?;
         finite("alpha_deg", self.alpha_deg)?;
         finite("flap_deg", self.flap_deg)?;
@@ -177,7 +195,18 @@ impl FlappingCase {
     }
 
     fn geometry(&self) -> Result<WingGeometry, Uvlm3dError> {
-        let plan = Planform::rectangular(CHORD, 0.5 * self.span())?;
+        let semi = 0.5 * self.span();
+        let plan = if self.taper_ratio == 1.0 && self.sweep_le_deg == 0.0 {
+            Planform::rectangular(CHORD, semi)?
+        } else {
+            let root = 2.0 * CHORD / (1.0 + self.taper_ratio);
+            Planform::swept_tapered(
+                root,
+                self.taper_ratio * root,
+                semi,
+                self.sweep_le_deg.to_radians(),
+            )?
+        };
         WingGeometry::new(
             &plan,
             self.camber,

@@ -720,3 +720,46 @@ fn katz_plotkin_drag_of_a_steady_wing_is_its_induced_drag() {
         m.cl
     );
 }
+
+#[test]
+fn tapered_and_swept_flapping_cases_keep_span_and_area() {
+    // A straight-tapered, swept planform of the same span and mean chord: area b·c̄, root
+    // chord 2c̄/(1 + λ), tip chord λ times it, tip leading edge at (b/2) tan Λ.
+    let (lambda, sweep) = (0.4, 20.0f64);
+    let case = uvlm3d::FlappingCase {
+        taper_ratio: lambda,
+        sweep_le_deg: sweep,
+        chordwise: 2,
+        spanwise: 6,
+        steps_per_cycle: 12,
+        cycles: 1,
+        wake: uvlm3d::WakeModel::Prescribed,
+        ..uvlm3d::FlappingCase::table_5_1()
+    };
+    let sim = case.build().unwrap();
+    let g = sim.geometry();
+    // exact for straight-tapered panels up to round-off
+    assert!((g.area - case.span()).abs() < 1e-12 * case.span());
+    assert!((g.root_chord - 2.0 / (1.0 + lambda)).abs() < 1e-12);
+    let te = g.trailing_edge();
+    let tip = te[te.len() - 1];
+    let le_tip = 0.5 * case.span() * sweep.to_radians().tan();
+    assert!(
+        (tip[0] - (le_tip + lambda * g.root_chord)).abs() < 1e-9,
+        "{tip:?}"
+    );
+    let r = case.run().unwrap();
+    assert!(r.kutta_joukowski.cl.is_finite() && r.kutta_joukowski.ct.is_finite());
+    // bad planforms are named errors before anything runs
+    for (taper, sweep, field) in [(0.0, 0.0, "taper_ratio"), (1.0, 70.0, "sweep_le_deg")] {
+        let bad = uvlm3d::FlappingCase {
+            taper_ratio: taper,
+            sweep_le_deg: sweep,
+            ..case.clone()
+        };
+        match bad.build().unwrap_err() {
+            uvlm3d::Uvlm3dError::OutOfRange { field: f, .. } => assert_eq!(f, field),
+            e => panic!("{e:?}"),
+        }
+    }
+}
