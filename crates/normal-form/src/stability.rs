@@ -464,7 +464,7 @@ pub fn find_hopf<P: ParametricMatrix + ?Sized>(
         let (g, _) = g_of(family, mu, n, search.imag_tol)?;
         g.ok_or(NormalFormError::NoComplexPair { mu })
     };
-    let mu_c = brent(f, a0, g0, b0, gb, search.rel_tol)?;
+    let mu_c = optim_core::roots::brent(f, (a0, g0), (b0, gb), search.rel_tol)?;
     let a = family.matrix(mu_c)?;
     let point = HopfPoint::from_matrix(
         a,
@@ -474,83 +474,4 @@ pub fn find_hopf<P: ParametricMatrix + ?Sized>(
         f64::INFINITY,
     )?;
     Ok((point, crossing))
-}
-
-/// Brent's root finder on a bracket `[a, b]` with `f(a) f(b) ≤ 0`; stops when the bracket is
-/// below `rel_tol · max(|b|, 1e-3 |b₀ − a₀|)` or `f = 0`.
-pub(crate) fn brent<F: Fn(f64) -> Result<f64>>(
-    f: F,
-    a0: f64,
-    fa0: f64,
-    b0: f64,
-    fb0: f64,
-    rel_tol: f64,
-) -> Result<f64> {
-    let (mut a, mut fa, mut b, mut fb) = (a0, fa0, b0, fb0);
-    if fa == 0.0 {
-        return Ok(a);
-    }
-    if fb == 0.0 {
-        return Ok(b);
-    }
-    let floor = 1e-3 * (b0 - a0).abs();
-    let (mut c, mut fc) = (a, fa);
-    let mut d = b - a;
-    let mut e = d;
-    for _ in 0..200 {
-        if fb.signum() == fc.signum() {
-            c = a;
-            fc = fa;
-            d = b - a;
-            e = d;
-        }
-        if fc.abs() < fb.abs() {
-            a = b;
-            b = c;
-            c = a;
-            fa = fb;
-            fb = fc;
-            fc = fa;
-        }
-        // Relative tolerance, with an absolute floor of 1e-3 of the initial bracket so that a
-        // root at μ = 0 terminates.
-        let tol = 0.5 * rel_tol * b.abs().max(floor) + f64::MIN_POSITIVE;
-        let m = 0.5 * (c - b);
-        if m.abs() <= tol || fb == 0.0 {
-            return Ok(b);
-        }
-        if e.abs() >= tol && fa.abs() > fb.abs() {
-            let s = fb / fa;
-            let (mut p, mut q);
-            if a == c {
-                p = 2.0 * m * s;
-                q = 1.0 - s;
-            } else {
-                let qq = fa / fc;
-                let r = fb / fc;
-                p = s * (2.0 * m * qq * (qq - r) - (b - a) * (r - 1.0));
-                q = (qq - 1.0) * (r - 1.0) * (s - 1.0);
-            }
-            if p > 0.0 {
-                q = -q;
-            } else {
-                p = -p;
-            }
-            if 2.0 * p < (3.0 * m * q - (tol * q).abs()).min((e * q).abs()) {
-                e = d;
-                d = p / q;
-            } else {
-                d = m;
-                e = m;
-            }
-        } else {
-            d = m;
-            e = m;
-        }
-        a = b;
-        fa = fb;
-        b += if d.abs() > tol { d } else { tol * m.signum() };
-        fb = f(b)?;
-    }
-    Ok(b)
 }

@@ -50,6 +50,7 @@ mod point_index;
 mod problem;
 mod report;
 mod result;
+pub mod roots;
 mod scaled;
 mod solver;
 mod stopping;
