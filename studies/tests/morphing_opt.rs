@@ -99,6 +99,8 @@ fn quick_run_writes_the_keys_with_feasible_optima_and_gains_above_one() {
     for k in &keys {
         assert!(s.get(k).is_some(), "missing key {k}");
     }
+    // the summary says which gradients the local optimisers used (the default: differences)
+    assert_eq!(s.value("gradients_adjoint"), Some(0.0));
     for c in cases {
         for solver in ["direct", "gcmma"] {
             let v = |q: &str| s.value(&format!("{c}_{solver}_{q}")).unwrap();

@@ -699,6 +699,13 @@ impl Study for MorphingOptStudy {
             .then(|| baseline(cfg, false))
             .transpose()?;
         record_baselines(ctx, b83.as_ref(), b00.as_ref())?;
+        ctx.record(
+            "gradients_adjoint",
+            f64::from(u8::from(derivative_source(cfg) == DerivativeSource::Adjoint)),
+            None,
+            "-",
+            "wing.derivatives: 1 = exact adjoint gradients for GCMMA and SQP, 0 = forward differences",
+        )?;
         ctx.note(match derivative_source(cfg) {
             DerivativeSource::Adjoint => {
                 "GCMMA and SQP derivatives: exact, by the UVLM adjoint (wing.derivatives = \"adjoint\")".to_string()
