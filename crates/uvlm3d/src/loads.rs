@@ -183,11 +183,53 @@ impl LoadContext<'_> {
     fn q(&self) -> f64 {
         0.5 * self.density * self.speed * self.speed
     }
+
+    /// The kinematic and circulation quantities of Katz & Plotkin's panel `k` (Eqs. 5.11–5.15):
+    /// the relative velocity, its tangential and normal parts, the local angle's sine and
+    /// cosine, and `ΔΓ`, `Γ̄`, `Γ̄_prev` (leading-edge row with `Γ_{i−1,j} = 0`).
+    pub(crate) fn kp_panel(&self, k: usize) -> KpPanel {
+        let ns = self.geom.ns;
+        let fr = &self.frames[k];
+        let vk = [self.speed - fr.vel[0], -fr.vel[1], -fr.vel[2]];
+        let (vt, vn) = (dot(vk, fr.tau), dot(vk, fr.n));
+        let (sa, ca) = vn.atan2(vt).sin_cos();
+        let (g, gp) = (self.gamma[k], self.gamma_prev[k]);
+        let (dg, gbar, gbar_p) = if k >= ns {
+            (
+                g - self.gamma[k - ns],
+                0.5 * (g + self.gamma[k - ns]),
+                0.5 * (gp + self.gamma_prev[k - ns]),
+            )
+        } else {
+            (g, 0.5 * g, 0.5 * gp)
+        };
+        KpPanel {
+            vk,
+            vt,
+            vn,
+            sa,
+            ca,
+            dg,
+            gbar,
+            gbar_p,
+        }
+    }
+}
+
+/// See [`LoadContext::kp_panel`].
+pub(crate) struct KpPanel {
+    pub vk: [f64; 3],
+    pub vt: f64,
+    pub vn: f64,
+    pub sa: f64,
+    pub ca: f64,
+    pub dg: f64,
+    pub gbar: f64,
+    pub gbar_p: f64,
 }
 
 /// Katz & Plotkin loads; also returns ΔC_p per panel.
 pub(crate) fn katz_plotkin(c: &LoadContext<'_>) -> (Coefficients, Vec<f64>) {
-    let ns = c.geom.ns;
     let nr = c.gamma.len();
     let mut f = [0.0; 3];
     let mut p_in = 0.0;
@@ -195,19 +237,15 @@ pub(crate) fn katz_plotkin(c: &LoadContext<'_>) -> (Coefficients, Vec<f64>) {
     let mut dcp = vec![0.0; nr];
     for k in 0..nr {
         let fr = &c.frames[k];
-        let vk = [c.speed - fr.vel[0], -fr.vel[1], -fr.vel[2]];
-        let (vt, vn) = (dot(vk, fr.tau), dot(vk, fr.n));
-        let (sa, ca) = vn.atan2(vt).sin_cos();
-        let (g, gp) = (c.gamma[k], c.gamma_prev[k]);
-        let (dg, gbar, gbar_p) = if k >= ns {
-            (
-                g - c.gamma[k - ns],
-                0.5 * (g + c.gamma[k - ns]),
-                0.5 * (gp + c.gamma_prev[k - ns]),
-            )
-        } else {
-            (g, 0.5 * g, 0.5 * gp)
-        };
+        let KpPanel {
+            vt,
+            sa,
+            ca,
+            dg,
+            gbar,
+            gbar_p,
+            ..
+        } = c.kp_panel(k);
         let dgbar = (gbar - gbar_p) / c.dt;
         let w = [
             c.vc[0][k] + c.vw[0][k],

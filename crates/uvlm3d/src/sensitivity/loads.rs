@@ -1,7 +1,7 @@
 //! Reverse of the load methods (Section 5.2: Katz & Plotkin, Eqs. 5.11–5.20; Kutta–Joukowski)
 //! and of the power forms (Eqs. 5.21–5.23), line by line against `crate::loads`.
 
-use crate::loads::{Coefficients, LoadContext, PanelFrame};
+use crate::loads::{Coefficients, KpPanel, LoadContext, PanelFrame};
 
 fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
@@ -84,19 +84,16 @@ pub(crate) fn katz_plotkin_vjp(c: &LoadContext<'_>, bar: Coefficients, out: &mut
     let idt = inv_dt(c);
     for k in 0..c.gamma.len() {
         let fr: &PanelFrame = &c.frames[k];
-        let vk = [c.speed - fr.vel[0], -fr.vel[1], -fr.vel[2]];
-        let (vt, vn) = (dot(vk, fr.tau), dot(vk, fr.n));
-        let (sa, ca) = vn.atan2(vt).sin_cos();
-        let (g, gp) = (c.gamma[k], c.gamma_prev[k]);
-        let (dg, gbar, gbar_p) = if k >= ns {
-            (
-                g - c.gamma[k - ns],
-                0.5 * (g + c.gamma[k - ns]),
-                0.5 * (gp + c.gamma_prev[k - ns]),
-            )
-        } else {
-            (g, 0.5 * g, 0.5 * gp)
-        };
+        let KpPanel {
+            vk,
+            vt,
+            vn,
+            sa,
+            ca,
+            dg,
+            gbar,
+            gbar_p,
+        } = c.kp_panel(k);
         let dgbar = (gbar - gbar_p) * idt;
         let w = [
             c.vc[0][k] + c.vw[0][k],
