@@ -317,9 +317,7 @@ impl SegmentTangent {
             dot(r2, r2).sqrt(),
             dot(r0, r0),
         );
-        if l.phi == 0.0 && l.a1 == 0.0 {
-            return Self::default();
-        }
+        // (a cut-off interaction has every coefficient zero: V and all adjoints vanish)
         let (r2c, cr1) = (cross(r2, c), cross(c, r1));
         Self {
             r1,

@@ -142,10 +142,8 @@ impl FlappingCase {
         twist: &[(ModeShape, TimeLaw)],
         bending: &[(ModeShape, TimeLaw)],
     ) -> Result<UnsteadyVlm, Uvlm3dError> {
-        self.validate()?;
-        let geom = self.geometry()?;
-        let kin = self.kinematics(twist, bending, false)?;
-        UnsteadyVlm::new(geom, kin, self.config())
+        let (geom, kin, cfg) = self.parts(twist, bending, false)?;
+        UnsteadyVlm::new(geom, kin, cfg)
     }
 
     /// The geometry, kinematics (every mode kept, also identically zero ones, so that their
@@ -158,10 +156,21 @@ impl FlappingCase {
         twist: &[(ModeShape, TimeLaw)],
         bending: &[(ModeShape, TimeLaw)],
     ) -> Result<(WingGeometry, WingKinematics3d, SimulationConfig), Uvlm3dError> {
+        self.parts(twist, bending, true)
+    }
+
+    /// The validated case's geometry, kinematics (zero modes kept when `keep_zero`) and
+    /// configuration.
+    fn parts(
+        &self,
+        twist: &[(ModeShape, TimeLaw)],
+        bending: &[(ModeShape, TimeLaw)],
+        keep_zero: bool,
+    ) -> Result<(WingGeometry, WingKinematics3d, SimulationConfig), Uvlm3dError> {
         self.validate()?;
         Ok((
             self.geometry()?,
-            self.kinematics(twist, bending, true)?,
+            self.kinematics(twist, bending, keep_zero)?,
             self.config(),
         ))
     }

@@ -80,6 +80,23 @@ pub fn fill_segments(
     }
 }
 
+/// Strength of the spanwise segment `(m, j) → (m, j + 1)` (`j < ns`) of a ring sheet with ring
+/// strengths `gamma` (`ns` per ring row, `rr` ring rows): `Γ(m − 1, j) − Γ(m, j)`, a ring that
+/// does not exist counting zero.
+#[inline]
+pub(crate) fn spanwise_strength(gamma: &[f64], ns: usize, rr: usize, m: usize, j: usize) -> f64 {
+    let g = |k: usize, j: usize| gamma[k * ns + j];
+    (if m > 0 { g(m - 1, j) } else { 0.0 }) - if m < rr { g(m, j) } else { 0.0 }
+}
+
+/// Strength of the chordwise segment `(k + 1, j) → (k, j)` (`j ≤ ns`) of the same sheet:
+/// `Γ(k, j − 1) − Γ(k, j)`.
+#[inline]
+pub(crate) fn chordwise_strength(gamma: &[f64], ns: usize, k: usize, j: usize) -> f64 {
+    let g = |k: usize, j: usize| gamma[k * ns + j];
+    (if j > 0 { g(k, j - 1) } else { 0.0 }) - if j < ns { g(k, j) } else { 0.0 }
+}
+
 /// Wake sheet shed from the trailing edge: node rows oldest first, the last row on the
 /// trailing edge; ring row `k` lies between node rows `k` and `k + 1`. Memory is linear in the
 /// number of rows (SoA, capacity reserved for the whole run).
@@ -149,10 +166,9 @@ impl WakeSheet {
         segs.clear();
         let ns = self.ncols - 1;
         let rr = self.ring_rows();
-        let g = |k: usize, j: usize| self.gamma[k * ns + j];
         for m in 0..=rr {
             for j in 0..ns {
-                let s = if m > 0 { g(m - 1, j) } else { 0.0 } - if m < rr { g(m, j) } else { 0.0 };
+                let s = spanwise_strength(&self.gamma, ns, rr, m, j);
                 if s != 0.0 {
                     segs.push(self.node(m, j), self.node(m, j + 1), s);
                 }
@@ -160,7 +176,7 @@ impl WakeSheet {
         }
         for k in 0..rr {
             for j in usize::from(skip_root)..=ns {
-                let s = if j > 0 { g(k, j - 1) } else { 0.0 } - if j < ns { g(k, j) } else { 0.0 };
+                let s = chordwise_strength(&self.gamma, ns, k, j);
                 if s != 0.0 {
                     segs.push(self.node(k + 1, j), self.node(k, j), s);
                 }

@@ -21,7 +21,7 @@ use rayon::prelude::*;
 use uvlm_core::Core3d;
 
 use crate::error::Uvlm3dError;
-use crate::lattice::WakeSheet;
+use crate::lattice::{WakeSheet, chordwise_strength, spanwise_strength};
 
 /// Relative cut-off of `Core3d::Singular` (as in `uvlm-core`: `h > 1e-12 |r₀|`).
 const REL_TINY2: f64 = 1e-24;
@@ -108,7 +108,6 @@ impl SheetSources {
         if nodes < 2 || ns == 0 {
             return;
         }
-        let g = |k: usize, j: usize| w.gamma[k * ns + j];
         let r02 = |a: usize, b: usize| {
             let (dx, dy, dz) = (w.x[b] - w.x[a], w.y[b] - w.y[a], w.z[b] - w.z[a]);
             dx * dx + dy * dy + dz * dz
@@ -123,7 +122,7 @@ impl SheetSources {
         for i in 0..nodes - 1 {
             let (m, j) = (i / nc, i % nc);
             let s = if j < ns {
-                (if m > 0 { g(m - 1, j) } else { 0.0 }) - if m < rr { g(m, j) } else { 0.0 }
+                spanwise_strength(&w.gamma, ns, rr, m, j)
             } else {
                 0.0
             };
@@ -134,7 +133,7 @@ impl SheetSources {
             let s = if skip_root && j == 0 {
                 0.0
             } else {
-                (if j > 0 { g(k, j - 1) } else { 0.0 }) - if j < ns { g(k, j) } else { 0.0 }
+                chordwise_strength(&w.gamma, ns, k, j)
             };
             self.active += push(&mut self.gc, &mut self.kc, &mut self.tc, s, r02(i + nc, i));
         }

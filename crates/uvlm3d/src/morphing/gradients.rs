@@ -54,7 +54,7 @@ impl MorphingProblem {
             InputPower::Motion => MeanCoefficient::Cp,
             InputPower::ForwardFlight => MeanCoefficient::CpFlight,
         };
-        let mg = cycle_mean_gradients(
+        let mut mg = cycle_mean_gradients(
             geom,
             kin,
             cfg,
@@ -63,7 +63,7 @@ impl MorphingProblem {
             &[MeanCoefficient::Cl, MeanCoefficient::Ct, power],
         )?;
         let result = self.case.summarise_history(
-            mg.history.clone(),
+            std::mem::take(&mut mg.history),
             dt,
             t0.elapsed().as_secs_f64(),
             0,

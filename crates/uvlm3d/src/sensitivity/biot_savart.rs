@@ -7,42 +7,18 @@ use uvlm_core::{Core3d, SegmentTangent};
 
 use crate::lattice::Edge;
 
-/// One segment `nodes[a] → nodes[b]` of strength `Γ[plus] − Γ[minus]`.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct Seg {
-    pub a: usize,
-    pub b: usize,
-    pub plus: Option<usize>,
-    pub minus: Option<usize>,
-}
-
-impl Seg {
-    fn strength(&self, g: &[f64]) -> f64 {
-        self.plus.map_or(0.0, |k| g[k]) - self.minus.map_or(0.0, |k| g[k])
-    }
-}
-
-/// Segments of a lattice in terms of node and ring indices (every segment, whatever its
-/// current strength: a zero strength still has a derivative).
+/// Segments of a lattice: the bound edges kept (every one, whatever its current strength: a
+/// zero strength still has a derivative).
 #[derive(Debug, Clone, Default)]
 pub(crate) struct SegmentSet {
-    pub segs: Vec<Seg>,
+    pub segs: Vec<Edge>,
 }
 
 impl SegmentSet {
     /// The bound `edges` selected by `keep`.
     pub fn from_edges(edges: &[Edge], keep: impl Fn(&Edge) -> bool) -> Self {
         Self {
-            segs: edges
-                .iter()
-                .filter(|e| keep(e))
-                .map(|e| Seg {
-                    a: e.a,
-                    b: e.b,
-                    plus: e.plus,
-                    minus: e.minus,
-                })
-                .collect(),
+            segs: edges.iter().filter(|e| keep(e)).copied().collect(),
         }
     }
 }

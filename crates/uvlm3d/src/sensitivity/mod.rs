@@ -64,6 +64,20 @@ pub struct Functional {
     pub weights: Vec<[f64; 4]>,
 }
 
+impl Functional {
+    /// `J` of the load history `history`.
+    pub fn value(&self, history: &[StepRecord]) -> f64 {
+        history
+            .iter()
+            .zip(&self.weights)
+            .map(|(r, w)| {
+                let c = coefficients(r, self.method);
+                w[0] * c.cl + w[1] * c.ct + w[2] * c.cp + w[3] * c.cp_flight
+            })
+            .sum()
+    }
+}
+
 /// Values and gradients of a set of functionals.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FunctionalGradients {
@@ -131,19 +145,7 @@ pub fn functional_gradients(
     let rec = sweep::record(geom, kin, cfg)?;
     let gradients = sweep::sweep(&rec, functionals)?;
     let history = sweep::records(&rec).to_vec();
-    let values = functionals
-        .iter()
-        .map(|f| {
-            history
-                .iter()
-                .zip(&f.weights)
-                .map(|(r, w)| {
-                    let c = coefficients(r, f.method);
-                    w[0] * c.cl + w[1] * c.ct + w[2] * c.cp + w[3] * c.cp_flight
-                })
-                .sum()
-        })
-        .collect();
+    let values = functionals.iter().map(|f| f.value(&history)).collect();
     Ok(FunctionalGradients {
         history,
         parameters,
@@ -268,7 +270,19 @@ pub fn cycle_mean_gradients(
         });
     }
     let r = functional_gradients(geom, kin, cfg, &functionals)?;
-    let mean = means(&r.history, method, &sel, w);
+    let mean_of = |c: usize| {
+        Functional {
+            method,
+            weights: weights(c),
+        }
+        .value(&r.history)
+    };
+    let mean = Coefficients {
+        cl: mean_of(0),
+        ct: mean_of(1),
+        cp: mean_of(2),
+        cp_flight: mean_of(3),
+    };
     let mut d_mean: [Vec<f64>; 4] = Default::default();
     for (o, g) in outputs.iter().zip(r.gradients) {
         d_mean[o.index()] = g;
@@ -279,19 +293,4 @@ pub fn cycle_mean_gradients(
         d_mean,
         history: r.history,
     })
-}
-
-/// `Σ_selected w·C` of the four coefficients (the values of the mean functionals).
-fn means(history: &[StepRecord], method: LoadMethod, sel: &[bool], w: f64) -> Coefficients {
-    let mut m = Coefficients::default();
-    for (r, &s) in history.iter().zip(sel) {
-        if s {
-            let c = coefficients(r, method);
-            m.cl += w * c.cl;
-            m.ct += w * c.ct;
-            m.cp += w * c.cp;
-            m.cp_flight += w * c.cp_flight;
-        }
-    }
-    m
 }

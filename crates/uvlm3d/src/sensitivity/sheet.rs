@@ -10,6 +10,8 @@
 use rayon::prelude::*;
 use uvlm_core::{Core3d, Invariants, LawKind, LinearLaw};
 
+use crate::lattice::{chordwise_strength, spanwise_strength};
+
 const TB: usize = 4;
 /// Targets per task (a multiple of `TB`); fixed, so sums do not depend on the thread count.
 const CHUNK: usize = 64;
@@ -38,19 +40,16 @@ impl Sheet<'_> {
     fn strengths(&self) -> (Vec<f64>, Vec<f64>) {
         let (nc, ns, rows) = (self.ncols, self.ncols - 1, self.rows());
         let rr = rows.saturating_sub(1);
-        let g = |k: usize, j: usize| self.gamma[k * ns + j];
         let mut gs = vec![0.0; self.x.len()];
         let mut gc = vec![0.0; self.x.len()];
         for m in 0..rows {
             for j in 0..ns {
-                gs[m * nc + j] =
-                    (if m > 0 { g(m - 1, j) } else { 0.0 }) - if m < rr { g(m, j) } else { 0.0 };
+                gs[m * nc + j] = spanwise_strength(self.gamma, ns, rr, m, j);
             }
         }
         for k in 0..rr {
             for j in usize::from(self.skip_root)..nc {
-                gc[k * nc + j] =
-                    (if j > 0 { g(k, j - 1) } else { 0.0 }) - if j < ns { g(k, j) } else { 0.0 };
+                gc[k * nc + j] = chordwise_strength(self.gamma, ns, k, j);
             }
         }
         (gs, gc)

@@ -112,10 +112,10 @@ pub(crate) fn sweep(rec: &Recording, functionals: &[Functional]) -> Result<Lanes
     let mut gw_bar: Lanes = zeros(lanes, wake_gamma.len());
     let mut fa: Vec<FrameAdjoint> = (0..lanes).map(|_| kin.frame_adjoint()).collect();
     let mut lu = LuWork::new(nr);
+    let zero_g = vec![0.0; nr];
 
     for n in (0..steps).rev() {
         let snap = &rec.snaps[n];
-        let zero_g = vec![0.0; nr];
         let gamma_prev = if n > 0 {
             &rec.snaps[n - 1].gamma
         } else {
@@ -154,7 +154,7 @@ pub(crate) fn sweep(rec: &Recording, functionals: &[Functional]) -> Result<Lanes
         let mut wb = WingBar {
             nodes: std::mem::replace(&mut x_prev, zeros3(lanes, nn)),
             node_vel: zeros3(lanes, nn),
-            frames: vec![vec![Default::default(); nr]; lanes],
+            frames: vec![Vec::new(); lanes],
         };
         // 7'. loads
         let ctx = LoadContext {
